@@ -1,0 +1,2 @@
+//! Input decks and writers for wheelrail.
+#![deny(missing_docs)]

@@ -1,0 +1,1 @@
+//! The closed loop rail ↔ contact, A(ω)x = b(ω) (`docs/model/coupling.md`).

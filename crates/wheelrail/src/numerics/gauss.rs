@@ -1,0 +1,1 @@
+//! Gauss–Legendre nodes and weights.

@@ -1,0 +1,1 @@
+//! Small dense complex linear algebra (LU with partial pivoting).

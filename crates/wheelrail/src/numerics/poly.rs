@@ -1,0 +1,1 @@
+//! Complex polynomial arithmetic and roots.
