@@ -1,1 +1,103 @@
-fn main() {}
+//! `wheelrail`: the command line of the conformal wheel–rail contact model.
+//!
+//! A thin layer: parse arguments, build the validated model from the deck, call the
+//! physics core, write the results. One module per command in `commands/`.
+
+mod commands;
+mod output;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+/// Linearised dynamics of a wheel rolling on a rail with closely conformal contact
+/// (Bhaskar, Johnson, Wood & Woodhouse 1997), forced by a railhead ripple.
+#[derive(Parser, Debug)]
+#[command(name = "wheelrail", version, about, long_about = None)]
+struct Cli {
+    #[command(flatten)]
+    deck: DeckArgs,
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Deck selection, common to every command.
+#[derive(Args, Debug, Clone, Default)]
+pub struct DeckArgs {
+    /// Read the deck from this TOML file (keys not given keep the reference state).
+    #[arg(long, global = true, value_name = "FILE")]
+    pub deck: Option<PathBuf>,
+    /// Apply a named preset before the deck file (`paper-1997`: Hertz compliance 2, size-only load term).
+    #[arg(long, global = true, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// Override one deck key, e.g. `--set contact.conformity=21` (repeatable; applied last).
+    #[arg(long = "set", global = true, value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Print the fully resolved deck (every key with unit and meaning).
+    Deck(commands::deck::DeckCmd),
+    /// Conformal geometry, Hertz contact and Kalker coefficients of the deck.
+    Contact(commands::contact::ContactCmd),
+    /// Rail receptances H22, H33, H44, H24 at the railhead over a frequency grid.
+    Receptance(commands::receptance::ReceptanceCmd),
+    /// Steady creep forces and the linearised contact law at one frequency.
+    Creep(commands::creep::CreepCmd),
+}
+
+/// An error of a command: a deck error (exit 2) or a failure (exit 1).
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input.
+    Deck(wheelrail_io::DeckError),
+    /// Bad command-line value outside the deck.
+    Usage(String),
+    /// The computation or the output failed.
+    Run(String),
+}
+
+impl From<wheelrail_io::DeckError> for CliError {
+    fn from(e: wheelrail_io::DeckError) -> Self {
+        CliError::Deck(e)
+    }
+}
+
+impl From<wheelrail::Error> for CliError {
+    fn from(e: wheelrail::Error) -> Self {
+        CliError::Run(e.to_string())
+    }
+}
+
+impl From<std::io::Error> for CliError {
+    fn from(e: std::io::Error) -> Self {
+        CliError::Run(format!("I/O error: {e}"))
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Deck(c) => c.run(&cli.deck),
+        Command::Contact(c) => c.run(&cli.deck),
+        Command::Receptance(c) => c.run(&cli.deck),
+        Command::Creep(c) => c.run(&cli.deck),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(CliError::Deck(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(CliError::Usage(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(CliError::Run(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

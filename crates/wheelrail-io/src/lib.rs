@@ -1,2 +1,14 @@
 //! Input decks and writers for wheelrail.
+//!
+//! - [`spec`]: the deck schema (every key, unit, range, meaning) and its mapping to the
+//!   validated [`wheelrail::Model`];
+//! - [`deck`]: layered sources (reference state → preset → file → `--set`), parsing with
+//!   spans, validation with pointed errors;
+//! - [`write`]: atomic file output (write, then rename) and table helpers.
 #![deny(missing_docs)]
+
+pub mod deck;
+pub mod spec;
+pub mod write;
+
+pub use deck::{Deck, DeckError, Origin};

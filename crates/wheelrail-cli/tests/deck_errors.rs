@@ -1,0 +1,263 @@
+//! Bad input gets a specific error naming the key, the value, the allowed range and the
+//! file line; exit code 2; never a panic. These run the real binary.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+}
+
+fn tmpdir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("wheelrail-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+fn run_deck(name: &str, text: &str, extra: &[&str]) -> (Output, String) {
+    let dir = tmpdir(name);
+    let path = dir.join("deck.toml");
+    std::fs::write(&path, text).expect("write deck");
+    let out = bin()
+        .arg("--deck")
+        .arg(&path)
+        .args(extra)
+        .arg("deck")
+        .output()
+        .expect("run wheelrail");
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    (out, err)
+}
+
+fn assert_refused(out: &Output, err: &str, needles: &[&str]) {
+    assert_eq!(out.status.code(), Some(2), "exit code; stderr:\n{err}");
+    assert!(out.stdout.is_empty(), "nothing printed on stdout on error");
+    assert!(!err.contains("panicked"), "no panic:\n{err}");
+    for n in needles {
+        assert!(err.contains(n), "stderr lacks `{n}`:\n{err}");
+    }
+}
+
+#[test]
+fn unknown_key_names_it_and_the_line() {
+    let (o, e) = run_deck("unknown", "[contact]\nconformity = 51\nlod_n = 5\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "unknown key `contact.lod_n`",
+            "deck.toml:3:1",
+            "did you mean `contact.load_n`",
+        ],
+    );
+}
+
+#[test]
+fn unknown_table_is_refused() {
+    let (o, e) = run_deck("table", "[contakt]\nconformity = 51\n", &[]);
+    assert_refused(&o, &e, &["unknown table `contakt`", "deck.toml:1:2"]);
+}
+
+#[test]
+fn wrong_type_names_expected_type() {
+    let (o, e) = run_deck("type", "[contact]\nload_n = \"heavy\"\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`contact.load_n` expects a number",
+            "string",
+            "\"heavy\"",
+            "deck.toml:2:10",
+        ],
+    );
+}
+
+#[test]
+fn conformity_must_exceed_one() {
+    let (o, e) = run_deck("k", "[contact]\nconformity = 1.0\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`contact.conformity` = 1.0 is out of range",
+            "> 1",
+            "deck.toml:2:14",
+        ],
+    );
+}
+
+#[test]
+fn friction_must_be_positive() {
+    let (o, e) = run_deck("mu", "[contact]\nfriction = 0\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`contact.friction` = 0 is out of range",
+            "> 0",
+            "deck.toml:2:12",
+        ],
+    );
+}
+
+#[test]
+fn load_must_be_positive() {
+    let (o, e) = run_deck("load", "[contact]\nload_n = -50e3\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`contact.load_n` = -50e3 is out of range",
+            "> 0 N",
+            "deck.toml:2:10",
+        ],
+    );
+}
+
+#[test]
+fn speed_must_be_positive() {
+    let (o, e) = run_deck("speed", "[contact]\nspeed_m_s = 0.0\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`contact.speed_m_s` = 0.0 is out of range",
+            "> 0 m/s",
+            "deck.toml:2",
+        ],
+    );
+}
+
+#[test]
+fn negative_stiffness_is_refused() {
+    let (o, e) = run_deck(
+        "stiff",
+        "[support.soft]\npad_vertical_stiffness_n_per_m2 = -5e7\n",
+        &[],
+    );
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`support.soft.pad_vertical_stiffness_n_per_m2` = -5e7 is out of range",
+            "> 0 N/m^2",
+            "deck.toml:2",
+        ],
+    );
+}
+
+#[test]
+fn negative_mass_is_refused() {
+    let (o, e) = run_deck("mass", "[support]\nsleeper_mass_kg_per_m = -75\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`support.sleeper_mass_kg_per_m` = -75 is out of range",
+            "≥ 0 kg/m",
+            "deck.toml:2",
+        ],
+    );
+}
+
+#[test]
+fn non_finite_is_refused() {
+    let (o, e) = run_deck("nan", "[contact]\nload_n = nan\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &["`contact.load_n` = nan is not finite", "deck.toml:2:10"],
+    );
+    let (o, e) = run_deck("inf", "[wheel]\nradius_m = inf\n", &[]);
+    assert_refused(&o, &e, &["`wheel.radius_m` = inf is not finite"]);
+}
+
+#[test]
+fn frequency_range_must_increase() {
+    let (o, e) = run_deck("freq", "[frequency]\nstart_hz = 3000\nstop_hz = 20\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "frequency.stop_hz = 20 must be greater than frequency.start_hz = 3000",
+            "deck.toml:3",
+        ],
+    );
+}
+
+#[test]
+fn bad_choice_lists_allowed() {
+    let (o, e) = run_deck("pad", "[support]\npad = \"medium\"\n", &[]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`support.pad` = \"medium\" is not allowed",
+            "\"soft\", \"hard\"",
+            "deck.toml:2:7",
+        ],
+    );
+}
+
+#[test]
+fn invalid_toml_points_at_the_error() {
+    let (o, e) = run_deck("syntax", "[contact]\nload_n = = 5\n", &[]);
+    assert_refused(&o, &e, &["invalid TOML", "deck.toml:2"]);
+}
+
+#[test]
+fn set_override_errors_name_the_argument() {
+    let (o, e) = run_deck("set", "", &["--set", "contact.conformity=0.5"]);
+    assert_refused(
+        &o,
+        &e,
+        &[
+            "`contact.conformity` = 0.5 is out of range",
+            "--set contact.conformity=0.5",
+        ],
+    );
+    let (o, e) = run_deck("set2", "", &["--set", "contact.conformity"]);
+    assert_refused(&o, &e, &["--set expects KEY=VALUE"]);
+    let (o, e) = run_deck("set3", "", &["--set", "contact.load_n=heavy"]);
+    assert_refused(&o, &e, &["`contact.load_n` expects a number", "\"heavy\""]);
+}
+
+#[test]
+fn unknown_preset_is_refused() {
+    let (o, e) = run_deck("preset", "", &["--preset", "paper-1998"]);
+    assert_refused(&o, &e, &["unknown preset `paper-1998`", "`paper-1997`"]);
+}
+
+#[test]
+fn missing_file_is_reported() {
+    let out = bin()
+        .args(["--deck", "/nonexistent/deck.toml", "deck"])
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        err.contains("cannot read deck file `/nonexistent/deck.toml`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn resolved_deck_reads_back_unchanged() {
+    let out = bin()
+        .args([
+            "--preset",
+            "paper-1997",
+            "--set",
+            "contact.conformity=21",
+            "deck",
+        ])
+        .output()
+        .expect("run");
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    let (o2, e2) = run_deck("roundtrip", &text, &[]);
+    assert!(o2.status.success(), "{e2}");
+    assert_eq!(String::from_utf8_lossy(&o2.stdout), text);
+}

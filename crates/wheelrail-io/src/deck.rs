@@ -1,0 +1,620 @@
+//! Input decks: raw TOML (with spans) → validated [`wheelrail::Model`], once.
+//!
+//! Sources are layered: the embedded reference state, then a preset, then a deck file,
+//! then `--set KEY=VALUE` overrides, later ones winning. Every value is type- and
+//! range-checked against [`crate::spec`]; an error names the key, the value, the allowed
+//! range and where the value came from (file line and column, or the `--set` argument).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use toml::de::{DeTable, DeValue};
+use wheelrail::Model;
+
+use crate::spec::{self, DeckState, Kind, Param, Value};
+
+/// Where a deck value came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Origin {
+    /// The embedded reference state.
+    Default,
+    /// A named preset.
+    Preset(String),
+    /// A deck file, at a byte span.
+    File {
+        /// Path of the file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column (characters).
+        column: usize,
+        /// The text of that line.
+        line_text: String,
+        /// Length of the underlined span (characters, ≥ 1).
+        width: usize,
+    },
+    /// A `--set KEY=VALUE` argument.
+    Set(String),
+}
+
+impl Origin {
+    fn from_span(path: &Path, text: &str, span: std::ops::Range<usize>) -> Origin {
+        let start = span.start.min(text.len());
+        let end = span.end.clamp(start, text.len());
+        let before = &text[..start];
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map(|i| i + 1).unwrap_or(0);
+        let line_end = text[start..]
+            .find('\n')
+            .map(|i| start + i)
+            .unwrap_or(text.len());
+        let column = text[line_start..start].chars().count() + 1;
+        let width = text[start..end.min(line_end)].chars().count().max(1);
+        Origin::File {
+            path: path.to_path_buf(),
+            line,
+            column,
+            line_text: text[line_start..line_end]
+                .trim_end_matches('\r')
+                .to_string(),
+            width,
+        }
+    }
+}
+
+/// A deck error: what is wrong, and where.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckError {
+    /// One-line message naming the key, the value and the allowed range.
+    pub message: String,
+    /// Where the offending value came from.
+    pub origin: Origin,
+    /// Optional hint (e.g. the nearest known key).
+    pub help: Option<String>,
+}
+
+impl std::fmt::Display for DeckError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.message)?;
+        match &self.origin {
+            Origin::Default => {}
+            Origin::Preset(p) => write!(f, "\n  --> preset `{p}`")?,
+            Origin::Set(arg) => write!(f, "\n  --> command line: --set {arg}")?,
+            Origin::File {
+                path,
+                line,
+                column,
+                line_text,
+                width,
+            } => {
+                let n = line.to_string();
+                let pad = " ".repeat(n.len());
+                write!(
+                    f,
+                    "\n{pad}--> {}:{line}:{column}\n{pad} |\n{n} | {line_text}\n{pad} | {}{}",
+                    path.display(),
+                    " ".repeat(column.saturating_sub(1)),
+                    "^".repeat(*width)
+                )?;
+            }
+        }
+        if let Some(h) = &self.help {
+            write!(f, "\n  = help: {h}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for DeckError {}
+
+/// A named preset: (name, description, settings as (key, TOML value) pairs).
+pub type Preset = (&'static str, &'static str, &'static [(&'static str, &'static str)]);
+
+/// Named presets.
+pub const PRESETS: &[Preset] = &[(
+    "paper-1997",
+    "closest reproduction of Part 2: Hertz compliance factor 2 and the size-only load term (README items 3, 7)",
+    &[
+        ("contact.hertz_compliance_factor", "2.0"),
+        ("contact.load_term", "\"size-only\""),
+    ],
+)];
+
+/// A deck being assembled from layered sources.
+#[derive(Debug, Clone)]
+pub struct Deck {
+    state: DeckState,
+    origins: BTreeMap<&'static str, Origin>,
+}
+
+impl Default for Deck {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Deck {
+    /// The embedded reference state.
+    pub fn new() -> Self {
+        Deck {
+            state: DeckState::reference(),
+            origins: BTreeMap::new(),
+        }
+    }
+
+    /// Apply a named preset.
+    pub fn apply_preset(&mut self, name: &str) -> Result<(), DeckError> {
+        let Some((_, _, settings)) = PRESETS.iter().find(|(n, _, _)| *n == name) else {
+            return Err(DeckError {
+                message: format!(
+                    "unknown preset `{name}`; allowed: {}",
+                    PRESETS
+                        .iter()
+                        .map(|(n, _, _)| format!("`{n}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+                origin: Origin::Default,
+                help: None,
+            });
+        };
+        for (key, val) in settings.iter() {
+            let origin = Origin::Preset(name.to_string());
+            let parsed = DeValue::parse(val).map_err(|e| DeckError {
+                message: format!("preset `{name}`: bad value for `{key}`: {}", e.message()),
+                origin: origin.clone(),
+                help: None,
+            })?;
+            self.assign(key, parsed.get_ref(), origin)?;
+        }
+        Ok(())
+    }
+
+    /// Read a deck file.
+    pub fn apply_file(&mut self, path: &Path) -> Result<(), DeckError> {
+        let text = std::fs::read_to_string(path).map_err(|e| DeckError {
+            message: format!("cannot read deck file `{}`: {e}", path.display()),
+            origin: Origin::Default,
+            help: None,
+        })?;
+        self.apply_text(path, &text)
+    }
+
+    /// Read deck text (as if from the file `path`).
+    pub fn apply_text(&mut self, path: &Path, text: &str) -> Result<(), DeckError> {
+        let table = DeTable::parse(text).map_err(|e| DeckError {
+            message: format!("invalid TOML: {}", e.message().trim()),
+            origin: match e.span() {
+                Some(s) => Origin::from_span(path, text, s),
+                None => Origin::Default,
+            },
+            help: None,
+        })?;
+        self.walk(table.get_ref(), "", &|span| {
+            Origin::from_span(path, text, span)
+        })
+    }
+
+    fn walk(
+        &mut self,
+        table: &DeTable<'_>,
+        prefix: &str,
+        origin_of: &dyn Fn(std::ops::Range<usize>) -> Origin,
+    ) -> Result<(), DeckError> {
+        for (k, v) in table.iter() {
+            let path = if prefix.is_empty() {
+                k.get_ref().to_string()
+            } else {
+                format!("{prefix}.{}", k.get_ref())
+            };
+            match v.get_ref() {
+                DeValue::Table(sub) => {
+                    if !spec::params()
+                        .iter()
+                        .any(|p| p.key.starts_with(&format!("{path}.")))
+                    {
+                        return Err(unknown_key(&path, origin_of(k.span()), true));
+                    }
+                    self.walk(sub, &path, origin_of)?;
+                }
+                value => {
+                    let origin = origin_of(v.span());
+                    if spec::find(&path).is_none() {
+                        return Err(unknown_key(&path, origin_of(k.span()), false));
+                    }
+                    self.assign(&path, value, origin)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Apply one `KEY=VALUE` override (VALUE is TOML; a bare word is taken as a string).
+    pub fn apply_set(&mut self, arg: &str) -> Result<(), DeckError> {
+        let origin = Origin::Set(arg.to_string());
+        let Some((key, raw)) = arg.split_once('=') else {
+            return Err(DeckError {
+                message: format!("--set expects KEY=VALUE, got `{arg}`"),
+                origin,
+                help: Some("for example --set contact.conformity=21".into()),
+            });
+        };
+        let key = key.trim();
+        let raw = raw.trim();
+        if spec::find(key).is_none() {
+            return Err(unknown_key(key, origin, false));
+        }
+        let quoted;
+        let text = match DeValue::parse(raw) {
+            Ok(_) => raw,
+            Err(_) => {
+                quoted = format!("\"{}\"", raw.replace('\\', "\\\\").replace('"', "\\\""));
+                quoted.as_str()
+            }
+        };
+        let parsed = DeValue::parse(text).map_err(|e| DeckError {
+            message: format!("--set {key}: cannot read `{raw}`: {}", e.message()),
+            origin: origin.clone(),
+            help: None,
+        })?;
+        self.assign(key, parsed.get_ref(), origin)
+    }
+
+    fn assign(&mut self, key: &str, value: &DeValue<'_>, origin: Origin) -> Result<(), DeckError> {
+        let Some(param) = spec::find(key) else {
+            return Err(unknown_key(key, origin, false));
+        };
+        let v = convert(param, value, &origin)?;
+        (param.set)(&mut self.state, &v);
+        self.origins.insert(param.key, origin);
+        Ok(())
+    }
+
+    /// Where a key's value came from.
+    pub fn origin(&self, key: &str) -> Origin {
+        self.origins.get(key).cloned().unwrap_or(Origin::Default)
+    }
+
+    /// The current value of a key.
+    pub fn value(&self, key: &str) -> Option<Value> {
+        spec::find(key).map(|p| (p.get)(&self.state))
+    }
+
+    /// Check the relations between keys and build the validated model.
+    pub fn validate(&self) -> Result<Model, DeckError> {
+        let st = &self.state;
+        let m = &st.model;
+        let err = |key: &'static str, msg: String| DeckError {
+            message: msg,
+            origin: self.origin(key),
+            help: None,
+        };
+        if m.frequency.stop_hz <= m.frequency.start_hz && m.frequency.points > 1 {
+            return Err(err(
+                "frequency.stop_hz",
+                format!(
+                    "frequency.stop_hz = {} must be greater than frequency.start_hz = {} (Hz)",
+                    m.frequency.stop_hz, m.frequency.start_hz
+                ),
+            ));
+        }
+        if m.two_point.offset_b_m <= m.two_point.offset_a_m {
+            return Err(err(
+                "two_point.offset_b_m",
+                format!(
+                    "two_point.offset_b_m = {} m must be greater than two_point.offset_a_m = {} m",
+                    m.two_point.offset_b_m, m.two_point.offset_a_m
+                ),
+            ));
+        }
+        let rho = m.rail.profile_radius_m;
+        let y0 = rho * m.operating.location_rad.sin();
+        for key in ["two_point.offset_a_m", "two_point.offset_b_m"] {
+            let off = match key {
+                "two_point.offset_a_m" => m.two_point.offset_a_m,
+                _ => m.two_point.offset_b_m,
+            };
+            if (y0 + off).abs() >= 0.9 * rho {
+                return Err(err(
+                    key,
+                    format!(
+                        "{key} = {off} m puts the contact at y = {} m, off the rail profile (|y| must be < 0.9 rho = {} m)",
+                        y0 + off,
+                        0.9 * rho
+                    ),
+                ));
+            }
+        }
+        let r = &m.rail;
+        if !(r.foot_centroid_height_m < r.web_bottom_height_m
+            && r.web_bottom_height_m < r.web_top_height_m
+            && r.web_top_height_m < r.head_centroid_height_m
+            && r.head_centroid_height_m < r.height_m)
+        {
+            return Err(err(
+                "rail.web_top_height_m",
+                format!(
+                    "rail section heights must satisfy foot centroid ({}) < web bottom ({}) < web top ({}) < head centroid ({}) < height ({}) (m)",
+                    r.foot_centroid_height_m, r.web_bottom_height_m, r.web_top_height_m,
+                    r.head_centroid_height_m, r.height_m
+                ),
+            ));
+        }
+        let jsum =
+            r.head_torsion_constant_m4 + r.foot_torsion_constant_m4 + r.web_torsion_constant_m4;
+        if r.section_torsion_constant_m4 < jsum {
+            return Err(err(
+                "rail.section_torsion_constant_m4",
+                format!(
+                    "rail.section_torsion_constant_m4 = {} m^4 must be at least head + foot + web torsion constants = {} m^4",
+                    r.section_torsion_constant_m4, jsum
+                ),
+            ));
+        }
+        Ok(st.finish())
+    }
+
+    /// The fully resolved deck as TOML text, every key with unit and meaning.
+    pub fn to_toml(&self) -> String {
+        let mut out = String::new();
+        out.push_str("# wheelrail deck, fully resolved. SI units; each key names its unit.\n");
+        out.push_str(
+            "# Read it back with `wheelrail --deck FILE ...`; any key may be omitted (the\n",
+        );
+        out.push_str("# reference state of Part 2 Tables 1-2 fills it in).\n");
+        for sec in spec::sections() {
+            out.push_str(&format!("\n[{sec}]\n"));
+            for p in spec::params()
+                .iter()
+                .filter(|p| spec::section_of(p.key) == sec)
+            {
+                let line = format!("{} = {}", spec::leaf_of(p.key), (p.get)(&self.state));
+                out.push_str(&format!(
+                    "{line:<44} # [{}] {}; {}\n",
+                    p.unit,
+                    p.doc,
+                    p.kind.describe(p.unit)
+                ));
+            }
+        }
+        out
+    }
+
+    /// The fully resolved deck as a nested JSON object.
+    pub fn to_json(&self) -> serde_json::Value {
+        let mut root = serde_json::Map::new();
+        for p in spec::params() {
+            let v = match (p.get)(&self.state) {
+                Value::Float(x) => serde_json::json!(x),
+                Value::Int(i) => serde_json::json!(i),
+                Value::Str(s) => serde_json::json!(s),
+            };
+            let parts: Vec<&str> = p.key.split('.').collect();
+            let mut cur = &mut root;
+            for part in &parts[..parts.len() - 1] {
+                let entry = cur
+                    .entry(part.to_string())
+                    .or_insert_with(|| serde_json::Value::Object(serde_json::Map::new()));
+                cur = match entry {
+                    serde_json::Value::Object(m) => m,
+                    _ => unreachable!("deck keys never nest under a value"),
+                };
+            }
+            cur.insert(parts[parts.len() - 1].to_string(), v);
+        }
+        serde_json::Value::Object(root)
+    }
+}
+
+fn convert(param: &Param, value: &DeValue<'_>, origin: &Origin) -> Result<Value, DeckError> {
+    let key = param.key;
+    let allowed = param.kind.describe(param.unit);
+    let bad = |msg: String| DeckError {
+        message: msg,
+        origin: origin.clone(),
+        help: None,
+    };
+    let shown = show(value);
+    match param.kind {
+        Kind::Float { min, max } => {
+            let x = match value {
+                DeValue::Float(fl) => parse_float(fl.as_str()),
+                DeValue::Integer(i) => parse_int(i.as_str(), i.radix()).map(|v| v as f64),
+                _ => None,
+            };
+            let Some(x) = x else {
+                return Err(bad(format!(
+                    "`{key}` expects a number ({allowed}), found {} {shown}",
+                    value.type_str()
+                )));
+            };
+            if !x.is_finite() {
+                return Err(bad(format!(
+                    "`{key}` = {shown} is not finite; allowed: {allowed}"
+                )));
+            }
+            let lo_ok = match min {
+                spec::Bound::Open => true,
+                spec::Bound::Incl(b) => x >= b,
+                spec::Bound::Excl(b) => x > b,
+            };
+            let hi_ok = match max {
+                spec::Bound::Open => true,
+                spec::Bound::Incl(b) => x <= b,
+                spec::Bound::Excl(b) => x < b,
+            };
+            if !(lo_ok && hi_ok) {
+                return Err(bad(format!(
+                    "`{key}` = {shown} is out of range; allowed: {allowed}"
+                )));
+            }
+            Ok(Value::Float(x))
+        }
+        Kind::Int { min, max } => {
+            let i = match value {
+                DeValue::Integer(i) => parse_int(i.as_str(), i.radix()),
+                _ => None,
+            };
+            let Some(i) = i else {
+                return Err(bad(format!(
+                    "`{key}` expects {allowed}, found {} {shown}",
+                    value.type_str()
+                )));
+            };
+            if i < min || i > max {
+                return Err(bad(format!(
+                    "`{key}` = {shown} is out of range; allowed: {allowed}"
+                )));
+            }
+            Ok(Value::Int(i))
+        }
+        Kind::Choice(choices) => {
+            let Some(s) = value.as_str() else {
+                return Err(bad(format!(
+                    "`{key}` expects {allowed}, found {} {shown}",
+                    value.type_str()
+                )));
+            };
+            if !choices.contains(&s) {
+                return Err(bad(format!(
+                    "`{key}` = \"{s}\" is not allowed; allowed: {allowed}"
+                )));
+            }
+            Ok(Value::Str(s.to_string()))
+        }
+    }
+}
+
+fn show(value: &DeValue<'_>) -> String {
+    match value {
+        DeValue::String(s) => format!("\"{s}\""),
+        DeValue::Integer(i) => i.as_str().to_string(),
+        DeValue::Float(f) => f.as_str().to_string(),
+        DeValue::Boolean(b) => b.to_string(),
+        DeValue::Datetime(d) => d.to_string(),
+        DeValue::Array(_) => "[...]".into(),
+        DeValue::Table(_) => "{...}".into(),
+    }
+}
+
+fn parse_float(text: &str) -> Option<f64> {
+    let t: String = text.chars().filter(|c| *c != '_').collect();
+    match t.as_str() {
+        "inf" | "+inf" => Some(f64::INFINITY),
+        "-inf" => Some(f64::NEG_INFINITY),
+        "nan" | "+nan" | "-nan" => Some(f64::NAN),
+        _ => t.parse().ok(),
+    }
+}
+
+fn parse_int(text: &str, radix: u32) -> Option<i64> {
+    let t: String = text.chars().filter(|c| *c != '_').collect();
+    let t = t
+        .trim_start_matches("0x")
+        .trim_start_matches("0o")
+        .trim_start_matches("0b");
+    i64::from_str_radix(t, radix).ok()
+}
+
+fn unknown_key(key: &str, origin: Origin, is_table: bool) -> DeckError {
+    let what = if is_table { "table" } else { "key" };
+    let known_in: Vec<&str> = {
+        let sec = key.rsplit_once('.').map(|(s, _)| s).unwrap_or("");
+        spec::params()
+            .iter()
+            .filter(|p| spec::section_of(p.key) == sec)
+            .map(|p| spec::leaf_of(p.key))
+            .collect()
+    };
+    let nearest = spec::params()
+        .iter()
+        .map(|p| (levenshtein(key, p.key), p.key))
+        .min_by_key(|(d, _)| *d);
+    let help = match nearest {
+        Some((d, k)) if d <= 4 => Some(format!("did you mean `{k}`?")),
+        _ if !known_in.is_empty() => Some(format!("known keys here: {}", known_in.join(", "))),
+        _ => Some(format!("known tables: {}", spec::sections().join(", "))),
+    };
+    DeckError {
+        message: format!("unknown {what} `{key}`"),
+        origin,
+        help,
+    }
+}
+
+fn levenshtein(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != *cb);
+            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reference_round_trips_through_toml() {
+        let d = Deck::new();
+        let text = d.to_toml();
+        let mut e = Deck::new();
+        e.apply_text(Path::new("x.toml"), &text)
+            .expect("resolved deck reads back");
+        assert_eq!(d.validate(), e.validate());
+    }
+
+    #[test]
+    fn every_key_round_trips_its_default() {
+        for p in spec::params() {
+            let d = Deck::new();
+            let v = (p.get)(&d.state);
+            let mut e = Deck::new();
+            e.apply_set(&format!("{}={}", p.key, v))
+                .expect("default re-applies");
+            assert_eq!(e.value(p.key), Some(v), "{}", p.key);
+        }
+    }
+
+    #[test]
+    fn file_errors_point_at_the_line() {
+        let mut d = Deck::new();
+        let err = d
+            .apply_text(
+                Path::new("deck.toml"),
+                "[contact]\nconformity = 51\nload_n = -5\n",
+            )
+            .unwrap_err();
+        match err.origin {
+            Origin::File { line, column, .. } => {
+                assert_eq!((line, column), (3, 10));
+            }
+            o => panic!("wrong origin {o:?}"),
+        }
+        assert!(err.message.contains("contact.load_n"));
+        assert!(err.message.contains("> 0 N"));
+    }
+
+    #[test]
+    fn paper_preset_sets_compliance_two() {
+        let mut d = Deck::new();
+        d.apply_preset("paper-1997").expect("preset exists");
+        let m = d.validate().expect("valid");
+        assert!((m.operating.hertz_compliance_factor - 2.0).abs() < 1e-15);
+        assert_eq!(m.contact.load_term, wheelrail::params::LoadTerm::SizeOnly);
+    }
+
+    #[test]
+    fn pad_choice_selects_stiffness() {
+        let mut d = Deck::new();
+        d.apply_set("support.pad=hard").expect("bare word accepted");
+        let m = d.validate().expect("valid");
+        assert!((m.support.pad_vertical_stiffness_n_per_m2 - 200e6).abs() < 1.0);
+    }
+}
