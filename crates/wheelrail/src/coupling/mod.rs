@@ -1,1 +1,3 @@
 //! The closed loop rail ↔ contact, A(ω)x = b(ω) (`docs/model/coupling.md`).
+pub mod single_point;
+pub mod two_point;

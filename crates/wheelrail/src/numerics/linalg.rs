@@ -1,1 +1,163 @@
-//! Small dense complex linear algebra (LU with partial pivoting).
+//! Small dense complex linear algebra: LU factorisation with partial pivoting for fixed
+//! sizes (the closed-loop systems are 8×8 and 9×9), solved in place on the stack.
+//!
+//! $$P A = L U,\qquad A x = b \iff L U x = P b$$
+//!
+//! Cost: N³/3 complex multiply–adds for the factorisation and N² per right-hand side.
+
+use num_complex::Complex64;
+
+/// LU factors of an N×N complex matrix (row pivoting), stored in place.
+#[derive(Debug, Clone, Copy)]
+pub struct Lu<const N: usize> {
+    lu: [[Complex64; N]; N],
+    perm: [usize; N],
+}
+
+impl<const N: usize> Lu<N> {
+    /// Factorise `a`. Returns `None` when a pivot is zero or the matrix is numerically
+    /// singular (pivot below `1e-14` times the largest entry of its column).
+    pub fn new(mut a: [[Complex64; N]; N]) -> Option<Self> {
+        let mut perm = [0usize; N];
+        for (i, p) in perm.iter_mut().enumerate() {
+            *p = i;
+        }
+        for k in 0..N {
+            let mut piv = k;
+            let mut best = a[k][k].norm_sqr();
+            let mut colmax = best;
+            for (i, row) in a.iter().enumerate().skip(k + 1) {
+                let v = row[k].norm_sqr();
+                colmax = colmax.max(v);
+                if v > best {
+                    best = v;
+                    piv = i;
+                }
+            }
+            if best == 0.0 || !best.is_finite() || best < 1e-28 * colmax {
+                return None;
+            }
+            if piv != k {
+                a.swap(piv, k);
+                perm.swap(piv, k);
+            }
+            let inv = a[k][k].inv();
+            for i in (k + 1)..N {
+                let f = a[i][k] * inv;
+                a[i][k] = f;
+                if f != Complex64::new(0.0, 0.0) {
+                    for j in (k + 1)..N {
+                        let t = a[k][j];
+                        a[i][j] -= f * t;
+                    }
+                }
+            }
+        }
+        Some(Lu { lu: a, perm })
+    }
+
+    /// Solve A x = b.
+    pub fn solve(&self, b: &[Complex64; N]) -> [Complex64; N] {
+        let mut x = [Complex64::new(0.0, 0.0); N];
+        for (i, xi) in x.iter_mut().enumerate() {
+            *xi = b[self.perm[i]];
+        }
+        for i in 0..N {
+            let mut s = x[i];
+            for j in 0..i {
+                s -= self.lu[i][j] * x[j];
+            }
+            x[i] = s;
+        }
+        for i in (0..N).rev() {
+            let mut s = x[i];
+            for j in (i + 1)..N {
+                s -= self.lu[i][j] * x[j];
+            }
+            x[i] = s / self.lu[i][i];
+        }
+        x
+    }
+
+    /// The determinant det A (product of the pivots times the permutation sign).
+    pub fn determinant(&self) -> Complex64 {
+        let mut d = Complex64::new(1.0, 0.0);
+        for i in 0..N {
+            d *= self.lu[i][i];
+        }
+        // parity of the permutation
+        let mut seen = [false; N];
+        let mut sign = 1.0;
+        for i in 0..N {
+            if seen[i] {
+                continue;
+            }
+            let mut j = i;
+            let mut len = 0;
+            while !seen[j] {
+                seen[j] = true;
+                j = self.perm[j];
+                len += 1;
+            }
+            if len % 2 == 0 {
+                sign = -sign;
+            }
+        }
+        d * sign
+    }
+}
+
+/// y = A x for an N×N complex matrix.
+pub fn mat_vec<const N: usize>(a: &[[Complex64; N]; N], x: &[Complex64; N]) -> [Complex64; N] {
+    let mut y = [Complex64::new(0.0, 0.0); N];
+    for (yi, row) in y.iter_mut().zip(a.iter()) {
+        *yi = row.iter().zip(x.iter()).map(|(aij, xj)| aij * xj).sum();
+    }
+    y
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex64 {
+        Complex64::new(re, im)
+    }
+
+    #[test]
+    fn solves_and_reconstructs() {
+        // A deterministic, non-symmetric, complex 5x5 matrix needing pivoting.
+        let mut a = [[c(0.0, 0.0); 5]; 5];
+        for (i, row) in a.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                let t = (i * 7 + j * 3) as f64;
+                *v = c((t * 0.37).sin(), (t * 0.11).cos() - 0.5);
+            }
+        }
+        a[0][0] = c(0.0, 0.0);
+        let x0 = [c(1.0, 2.0), c(-0.5, 0.0), c(0.0, 3.0), c(4.0, -1.0), c(0.25, 0.25)];
+        let b = mat_vec(&a, &x0);
+        let lu = Lu::new(a).expect("regular");
+        let x = lu.solve(&b);
+        for (u, v) in x.iter().zip(x0.iter()) {
+            assert!((u - v).norm() < 1e-12, "{u} vs {v}");
+        }
+    }
+
+    #[test]
+    fn determinant_of_permuted_diagonal() {
+        let a = [
+            [c(0.0, 0.0), c(2.0, 0.0), c(0.0, 0.0)],
+            [c(3.0, 0.0), c(0.0, 0.0), c(0.0, 0.0)],
+            [c(0.0, 0.0), c(0.0, 0.0), c(0.0, 5.0)],
+        ];
+        let d = Lu::new(a).expect("regular").determinant();
+        assert!((d - c(0.0, -30.0)).norm() < 1e-12, "{d}");
+    }
+
+    #[test]
+    fn singular_is_refused() {
+        let a = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
+        assert!(Lu::new(a).is_none());
+    }
+}
