@@ -155,7 +155,7 @@ mod tests {
         // (the exact degeneracy itself, where eigenvectors are undefined, is not sampled).
         let mut seq: Vec<WearModes> = (0..=20)
             .map(|i| {
-                let t = (i as f64 + 0.5) / 21.0;
+                let t = (i as f64 + 0.5) / 20.0;
                 let (l1, l2) = (1.0 - t, t);
                 let a = 0.5 * (l1 + l2);
                 let b = 0.5 * (l1 - l2);
