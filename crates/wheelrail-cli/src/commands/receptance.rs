@@ -1,19 +1,113 @@
-//! `wheelrail receptance`.
+//! `wheelrail receptance`: rail receptances at the railhead reference point R.
 
+use serde_json::json;
+use wheelrail::track::receptance::{RailReceptance, Track};
+use wheelrail_io::write::{write_atomic, Table};
+
+use super::FreqArgs;
+use crate::output::clist;
 use crate::{CliError, DeckArgs};
 
-/// Placeholder until the physics lands.
+/// Rail receptances H22 (m/N), H33 (m/N), H44 (rad/(N m)), H24 (m/(N m)) over a frequency grid.
 #[derive(clap::Args, Debug)]
 pub struct ReceptanceCmd {
-    /// Print JSON.
+    #[command(flatten)]
+    freq: FreqArgs,
+    /// Print JSON: {"frequency_hz": [...], "H22": [[re, im], ...], "H33", "H44", "H24"}.
     #[arg(long)]
     json: bool,
+    /// Write a CSV table (one row per frequency, units in the header), atomically.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<std::path::PathBuf>,
+}
+
+/// Receptances over a grid.
+pub fn compute(track: &Track, freqs: &[f64]) -> Result<Vec<RailReceptance>, CliError> {
+    freqs
+        .iter()
+        .map(|f| track.at(*f).map_err(CliError::from))
+        .collect()
 }
 
 impl ReceptanceCmd {
     /// Run.
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
-        let _ = (self.json, super::load_deck(args)?);
-        Err(CliError::Run("not implemented yet".into()))
+        let deck = super::load_deck(args)?;
+        let model = deck.validate()?;
+        let grid = self.freq.grid(model.frequency)?;
+        let freqs = grid.frequencies_hz();
+        let track = Track::new(&model)?;
+        let rs = compute(&track, &freqs)?;
+        let pick = |f: fn(&RailReceptance) -> wheelrail::Complex64| -> Vec<wheelrail::Complex64> {
+            rs.iter().map(f).collect()
+        };
+        let (h22, h33, h44, h24) = (
+            pick(|r| r.h22),
+            pick(|r| r.h33),
+            pick(|r| r.h44),
+            pick(|r| r.h24),
+        );
+        if let Some(path) = &self.csv {
+            let mut t = Table {
+                columns: [
+                    "frequency_hz",
+                    "h22_re_m_per_n",
+                    "h22_im_m_per_n",
+                    "h33_re_m_per_n",
+                    "h33_im_m_per_n",
+                    "h44_re_rad_per_n_m",
+                    "h44_im_rad_per_n_m",
+                    "h24_re_m_per_n_m",
+                    "h24_im_m_per_n_m",
+                ]
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+                rows: Vec::with_capacity(freqs.len()),
+            };
+            for (i, f) in freqs.iter().enumerate() {
+                t.rows.push(vec![
+                    *f, h22[i].re, h22[i].im, h33[i].re, h33[i].im, h44[i].re, h44[i].im,
+                    h24[i].re, h24[i].im,
+                ]);
+            }
+            write_atomic(path, t.to_csv().as_bytes())?;
+        }
+        let cut_lat = track.lateral_cut_on_frequencies_hz();
+        if self.json {
+            let v = json!({
+                "frequency_hz": freqs,
+                "H22": clist(&h22),
+                "H33": clist(&h33),
+                "H44": clist(&h44),
+                "H24": clist(&h24),
+                "units": {"H22": "m/N", "H33": "m/N", "H44": "rad/(N m)", "H24": "m/(N m)"},
+                "web_stiffness_factor": track.web_factor(),
+                "lateral_cut_on_hz": cut_lat,
+                "vertical_cut_on_hz": track.vertical_cut_on_frequencies_hz(),
+            });
+            println!("{}", crate::output::json_string(&v)?);
+        } else if self.csv.is_none() {
+            println!(
+                "# web stiffness factor c_w = {:.4}; lateral/torsional cut-ons (Hz): {}",
+                track.web_factor(),
+                cut_lat.iter().map(|f| format!("{f:.1}")).collect::<Vec<_>>().join(", ")
+            );
+            println!(
+                "{:>12} {:>14} {:>14} {:>16} {:>16}",
+                "freq_hz", "|H22| m/N", "|H33| m/N", "|H44| rad/(N m)", "|H24| m/(N m)"
+            );
+            for (i, f) in freqs.iter().enumerate() {
+                println!(
+                    "{:>12.2} {:>14.4e} {:>14.4e} {:>16.4e} {:>16.4e}",
+                    f,
+                    h22[i].norm(),
+                    h33[i].norm(),
+                    h44[i].norm(),
+                    h24[i].norm()
+                );
+            }
+        }
+        Ok(())
     }
 }
