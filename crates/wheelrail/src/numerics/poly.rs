@@ -1,1 +1,384 @@
 //! Complex polynomial arithmetic and roots.
+//!
+//! Polynomials are stored as coefficient slices in **ascending** order:
+//! `c[0] + c[1] z + … + c[n] zⁿ`. Nothing here allocates; callers pass output slices, so
+//! these helpers can sit in per-frequency hot loops (`docs/model/track.md` §3.4 uses them
+//! for the degree-6 dispersion polynomial of the head–web–foot model).
+//!
+//! Roots: Aberth–Ehrlich simultaneous iteration (Aberth 1973, Math. Comp. 27; Bini 1996,
+//! Numer. Algorithms 13) from deterministic starting points on a circle, followed by one
+//! Newton polishing step per root.
+
+use crate::error::{Error, Result};
+use num_complex::Complex64;
+
+/// Value of the polynomial `c` (ascending coefficients) at `z` (Horner).
+pub fn eval(c: &[Complex64], z: Complex64) -> Complex64 {
+    let mut p = Complex64::new(0.0, 0.0);
+    for &ci in c.iter().rev() {
+        p = p * z + ci;
+    }
+    p
+}
+
+/// Value and first derivative of the polynomial `c` (ascending coefficients) at `z`.
+pub fn eval_with_derivative(c: &[Complex64], z: Complex64) -> (Complex64, Complex64) {
+    let zero = Complex64::new(0.0, 0.0);
+    let mut p = zero;
+    let mut dp = zero;
+    for &ci in c.iter().rev() {
+        dp = dp * z + p;
+        p = p * z + ci;
+    }
+    (p, dp)
+}
+
+/// Product `a·b` written into `out[..a.len() + b.len() − 1]`; the rest of `out` is zeroed.
+///
+/// Returns [`Error::InvalidParameter`] if `out` is too short or an input is empty.
+pub fn mul_into(a: &[Complex64], b: &[Complex64], out: &mut [Complex64]) -> Result<()> {
+    if a.is_empty() || b.is_empty() {
+        return Err(Error::InvalidParameter {
+            name: "polynomial length",
+            value: 0.0,
+            allowed: "≥ 1 coefficient".into(),
+        });
+    }
+    let n = a.len() + b.len() - 1;
+    if out.len() < n {
+        return Err(Error::InvalidParameter {
+            name: "output polynomial length",
+            value: out.len() as f64,
+            allowed: format!("≥ {n}"),
+        });
+    }
+    out.iter_mut().for_each(|o| *o = Complex64::new(0.0, 0.0));
+    for (i, &ai) in a.iter().enumerate() {
+        for (j, &bj) in b.iter().enumerate() {
+            out[i + j] += ai * bj;
+        }
+    }
+    Ok(())
+}
+
+/// The two roots of `a z² + b z + c = 0` (a ≠ 0), computed without cancellation:
+/// q = −(b + sgn·√(b² − 4ac))/2 with the sign that makes |q| largest; roots q/a and c/q.
+///
+/// Returns [`Error::InvalidParameter`] when `a = 0`.
+pub fn quadratic_roots(a: Complex64, b: Complex64, c: Complex64) -> Result<(Complex64, Complex64)> {
+    if a.norm() == 0.0 || !a.is_finite() {
+        return Err(Error::InvalidParameter {
+            name: "leading coefficient of quadratic",
+            value: a.norm(),
+            allowed: "non-zero and finite".into(),
+        });
+    }
+    let sq = (b * b - 4.0 * a * c).sqrt();
+    // Choose the sign so that b and ±sq add constructively.
+    let q = if (b.conj() * sq).re >= 0.0 {
+        -0.5 * (b + sq)
+    } else {
+        -0.5 * (b - sq)
+    };
+    if q.norm() == 0.0 {
+        // b = 0 and c = 0: double root at zero.
+        return Ok((q, q));
+    }
+    Ok((q / a, c / q))
+}
+
+/// Options of [`aberth_roots`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AberthOptions {
+    /// Relative tolerance on the Newton correction, |Δz| ≤ tol·max(|z|, tiny) (–).
+    pub relative_tolerance: f64,
+    /// Maximum number of simultaneous sweeps.
+    pub max_iterations: usize,
+}
+
+impl Default for AberthOptions {
+    fn default() -> Self {
+        AberthOptions {
+            relative_tolerance: 1e-14,
+            max_iterations: 200,
+        }
+    }
+}
+
+/// All roots of the polynomial `c` (ascending coefficients, degree n = c.len() − 1 ≥ 1,
+/// c[n] ≠ 0), written into `roots[..n]`, by the Aberth–Ehrlich iteration
+///
+/// z_j ← z_j − w_j / (1 − w_j Σ_{m≠j} 1/(z_j − z_m)),  w_j = p(z_j)/p′(z_j),
+///
+/// started from n points on the circle of radius (|c0|/|cn|)^{1/n} (the geometric mean of
+/// the root moduli) at angles 2πj/n + 0.4 (deterministic), then polished by one Newton
+/// step each. Returns the number of sweeps.
+///
+/// Errors: [`Error::InvalidParameter`] for a zero or non-finite leading coefficient or a
+/// short `roots`; [`Error::NoConvergence`] if the tolerance is not met in
+/// `opts.max_iterations` sweeps.
+pub fn aberth_roots(
+    c: &[Complex64],
+    roots: &mut [Complex64],
+    opts: AberthOptions,
+) -> Result<usize> {
+    let n = c.len().saturating_sub(1);
+    if n == 0 {
+        return Err(Error::InvalidParameter {
+            name: "polynomial degree",
+            value: 0.0,
+            allowed: "≥ 1".into(),
+        });
+    }
+    if roots.len() < n {
+        return Err(Error::InvalidParameter {
+            name: "roots buffer length",
+            value: roots.len() as f64,
+            allowed: format!("≥ {n}"),
+        });
+    }
+    let lead = c[n];
+    if lead.norm() == 0.0 || !lead.is_finite() || c.iter().any(|x| !x.is_finite()) {
+        return Err(Error::InvalidParameter {
+            name: "polynomial coefficients",
+            value: lead.norm(),
+            allowed: "finite, with a non-zero leading coefficient".into(),
+        });
+    }
+    // Zero roots are deflated exactly (c0 = c1 = … = 0).
+    let zeros = c.iter().take_while(|x| x.norm() == 0.0).count();
+    for r in roots.iter_mut().take(zeros) {
+        *r = Complex64::new(0.0, 0.0);
+    }
+    let c = &c[zeros..];
+    let m = n - zeros;
+    if m == 0 {
+        return Ok(0);
+    }
+    let roots = &mut roots[zeros..zeros + m];
+    let radius = (c[0].norm() / lead.norm()).powf(1.0 / m as f64);
+    for (j, r) in roots.iter_mut().enumerate() {
+        let ang = 2.0 * std::f64::consts::PI * j as f64 / m as f64 + 0.4;
+        *r = Complex64::from_polar(radius, ang);
+    }
+    let tol = opts.relative_tolerance;
+    let tiny = f64::MIN_POSITIVE.sqrt();
+    let mut converged = vec_flags(m);
+    for it in 1..=opts.max_iterations {
+        let mut all = true;
+        for j in 0..m {
+            if converged[j] {
+                continue;
+            }
+            let z = roots[j];
+            let (p, dp) = eval_with_derivative(c, z);
+            if p.norm() == 0.0 {
+                converged[j] = true;
+                continue;
+            }
+            let w = p / dp;
+            let mut s = Complex64::new(0.0, 0.0);
+            for (k, &zk) in roots.iter().enumerate() {
+                if k != j {
+                    s += (z - zk).inv();
+                }
+            }
+            let denom = Complex64::new(1.0, 0.0) - w * s;
+            let dz = if denom.is_finite() && denom.norm() > 0.0 && w.is_finite() {
+                w / denom
+            } else {
+                // Derivative vanished: nudge deterministically.
+                Complex64::new(radius * 1e-3, radius * 1e-3)
+            };
+            roots[j] = z - dz;
+            if dz.norm() <= tol * z.norm().max(tiny) {
+                converged[j] = true;
+            } else {
+                all = false;
+            }
+        }
+        if all {
+            for r in roots.iter_mut() {
+                let (p, dp) = eval_with_derivative(c, *r);
+                if dp.norm() > 0.0 {
+                    let step = p / dp;
+                    if step.is_finite() {
+                        *r -= step;
+                    }
+                }
+            }
+            return Ok(it);
+        }
+    }
+    Err(Error::NoConvergence {
+        what: "Aberth–Ehrlich polynomial roots",
+        detail: format!(
+            "degree {m}, {} sweeps, relative tolerance {tol:e}",
+            opts.max_iterations
+        ),
+    })
+}
+
+/// Convergence flags for up to 16 roots without heap allocation in the common case.
+fn vec_flags(m: usize) -> FlagBuf {
+    FlagBuf::new(m)
+}
+
+/// A small fixed-capacity flag buffer, heap-backed only beyond 16 entries.
+enum FlagBuf {
+    Inline([bool; 16]),
+    Heap(Vec<bool>),
+}
+
+impl FlagBuf {
+    fn new(m: usize) -> Self {
+        if m <= 16 {
+            FlagBuf::Inline([false; 16])
+        } else {
+            FlagBuf::Heap(vec![false; m])
+        }
+    }
+}
+
+impl std::ops::Index<usize> for FlagBuf {
+    type Output = bool;
+    fn index(&self, i: usize) -> &bool {
+        match self {
+            FlagBuf::Inline(a) => &a[i],
+            FlagBuf::Heap(v) => &v[i],
+        }
+    }
+}
+
+impl std::ops::IndexMut<usize> for FlagBuf {
+    fn index_mut(&mut self, i: usize) -> &mut bool {
+        match self {
+            FlagBuf::Inline(a) => &mut a[i],
+            FlagBuf::Heap(v) => &mut v[i],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex64 {
+        Complex64::new(re, im)
+    }
+
+    /// Ascending coefficients of Π (z − r_j) · lead.
+    fn from_roots(r: &[Complex64], lead: Complex64) -> Vec<Complex64> {
+        let mut p = vec![lead];
+        for &rj in r {
+            let mut out = vec![c(0.0, 0.0); p.len() + 1];
+            mul_into(&p, &[-rj, c(1.0, 0.0)], &mut out).unwrap();
+            p = out;
+        }
+        p
+    }
+
+    fn match_roots(found: &[Complex64], exact: &[Complex64], rel: f64) {
+        let mut used = vec![false; exact.len()];
+        for f in found {
+            let (idx, d) = exact
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| !used[*i])
+                .map(|(i, e)| (i, (f - e).norm() / e.norm().max(1e-300)))
+                .fold(
+                    (usize::MAX, f64::INFINITY),
+                    |a, b| if b.1 < a.1 { b } else { a },
+                );
+            assert!(d < rel, "root {f} not matched (best rel. distance {d:e})");
+            used[idx] = true;
+        }
+    }
+
+    #[test]
+    fn eval_and_derivative() {
+        // p = 1 + 2z + 3z², p(2) = 17, p'(2) = 14.
+        let p = [c(1.0, 0.0), c(2.0, 0.0), c(3.0, 0.0)];
+        let (v, d) = eval_with_derivative(&p, c(2.0, 0.0));
+        assert!((v - c(17.0, 0.0)).norm() < 1e-14);
+        assert!((d - c(14.0, 0.0)).norm() < 1e-14);
+        assert!((eval(&p, c(0.0, 1.0)) - c(-2.0, 2.0)).norm() < 1e-14);
+    }
+
+    #[test]
+    fn quadratic_without_cancellation() {
+        // z² − 1e8 z + 1 = 0: roots 1e8 and 1e-8 (naive formula loses the small one).
+        let (r1, r2) = quadratic_roots(c(1.0, 0.0), c(-1e8, 0.0), c(1.0, 0.0)).unwrap();
+        let (big, small) = if r1.norm() > r2.norm() {
+            (r1, r2)
+        } else {
+            (r2, r1)
+        };
+        assert!((big.re - 1e8).abs() / 1e8 < 1e-15);
+        assert!((small.re - 1e-8).abs() / 1e-8 < 1e-14);
+        assert!(quadratic_roots(c(0.0, 0.0), c(1.0, 0.0), c(1.0, 0.0)).is_err());
+    }
+
+    #[test]
+    fn aberth_degree_six_spread_roots() {
+        // Moduli spread like the HWF dispersion polynomial (λ = k² from ~1 to ~300).
+        let exact = [
+            c(-29.2, 0.03),
+            c(32.5, -0.02),
+            c(-39.3, 0.03),
+            c(63.9, -0.04),
+            c(-111.3, 0.05),
+            c(-287.1, -0.04),
+        ];
+        let p = from_roots(&exact, c(3.0e5, 2.0e3));
+        let mut r = [c(0.0, 0.0); 6];
+        aberth_roots(&p, &mut r, AberthOptions::default()).unwrap();
+        match_roots(&r, &exact, 1e-11);
+    }
+
+    #[test]
+    fn aberth_close_pair_and_zero_root() {
+        let exact = [
+            c(0.0, 0.0),
+            c(1.0, 1e-3),
+            c(1.0, -1e-3),
+            c(-2.0, 0.5),
+            c(1e3, 0.0),
+        ];
+        let p = from_roots(&exact[1..], c(1.0, 0.0));
+        // Multiply by z: zero root deflated exactly.
+        let mut pz = vec![c(0.0, 0.0)];
+        pz.extend_from_slice(&p);
+        let mut r = [c(0.0, 0.0); 5];
+        aberth_roots(&pz, &mut r, AberthOptions::default()).unwrap();
+        assert!(r.iter().any(|z| z.norm() == 0.0));
+        match_roots(&r[1..], &exact[1..], 1e-9);
+    }
+
+    #[test]
+    fn aberth_wilkinson_like() {
+        let exact: Vec<Complex64> = (1..=8).map(|j| c(j as f64, 0.0)).collect();
+        let p = from_roots(&exact, c(1.0, 0.0));
+        let mut r = [c(0.0, 0.0); 8];
+        aberth_roots(&p, &mut r, AberthOptions::default()).unwrap();
+        match_roots(&r, &exact, 1e-9);
+    }
+
+    #[test]
+    fn aberth_rejects_bad_input() {
+        let mut r = [c(0.0, 0.0); 2];
+        assert!(aberth_roots(
+            &[c(1.0, 0.0), c(0.0, 0.0)],
+            &mut r,
+            AberthOptions::default()
+        )
+        .is_err());
+        assert!(aberth_roots(&[c(1.0, 0.0)], &mut r, AberthOptions::default()).is_err());
+        assert!(aberth_roots(
+            &[c(1.0, 0.0), c(1.0, 0.0), c(1.0, 0.0), c(1.0, 0.0)],
+            &mut r,
+            AberthOptions::default()
+        )
+        .is_err());
+    }
+}

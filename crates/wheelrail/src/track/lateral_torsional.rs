@@ -1,1 +1,885 @@
 //! Lateral/torsional head–web–foot rail model: H22, H24, H44 with the web-bending cut-on (`docs/model/track.md` §3).
+//!
+//! Four degrees of freedom per cross-section, q = [u_h, φ_h, u_f, φ_f] (lateral
+//! displacement of the head and foot centroids, roll of head and foot). The web is a plate
+//! strip whose lateral displacement is a cubic Hermite interpolation between its ends. The
+//! wavenumber-domain dynamic stiffness is Z(k, ω) = Z0 + k²Z2 + k⁴Z4 (complex symmetric;
+//! `docs/model/track.md` §3.2); the point receptance is the residue sum over the six roots
+//! with Im k < 0 (§3.4, route B: det Z as a degree-6 polynomial in λ = k², Aberth roots,
+//! Newton polishing on the matrix determinant, adjugate residues).
+
+// Index loops mirror the matrix formulas of docs/model/track.md §3.2 one to one.
+#![allow(clippy::needless_range_loop)]
+
+use crate::error::{Error, Result};
+use crate::numerics::poly::{aberth_roots, eval_with_derivative, AberthOptions};
+use crate::params::{pad_stiffness_n_per_m2, Material, PadKind, Rail, Support, WebCalibration};
+use crate::track::vertical::{angular_frequency, decaying_root};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+type C = Complex64;
+/// A 4×4 complex matrix, row-major.
+pub type Mat4 = [[Complex64; 4]; 4];
+type RMat4 = [[f64; 4]; 4];
+
+const ZERO: C = C::new(0.0, 0.0);
+
+/// Real (undamped, c_w = 1) section matrices of the head–web–foot model, in the DOF order
+/// q = [u_h, φ_h, u_f, φ_f] (`docs/model/track.md` §3.2). Units: translational rows in N/m²
+/// (stiffness per metre) or kg/m (mass per metre); rotational rows carry the lever arms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HwfSection {
+    /// Lᵀ K_w0 L with c_w = 1 and η_r = 0: web cross-section bending stiffness (per metre).
+    pub web_bending: [[f64; 4]; 4],
+    /// Lᵀ K_w2 L with η_r = 0: web twisting stiffness, the k² term of the web (N).
+    pub web_twist: [[f64; 4]; 4],
+    /// diag(0, G(J_h + J_x), 0, G J_f) (N m²): Saint-Venant torsion of head (with the
+    /// junction term J_x = J − J_h − J_f − J_w) and foot.
+    pub torsion: [f64; 4],
+    /// diag(E I_zh, 0, E I_zf, 0) (N m²): lateral bending of head and foot.
+    pub bending: [f64; 4],
+    /// Lᵀ M_w L + diag(ρA_h, ρI_ph, ρA_f, ρI_pf): mass per metre at k = 0.
+    pub mass: [[f64; 4]; 4],
+    /// diag(ρ I_zh, 0, ρ I_zf, 0) (kg m): rotary inertia of lateral bending (k² term).
+    pub rotary_inertia: [f64; 4],
+    /// Rail loss factor η_r (–), on E and G of every part.
+    pub loss_factor: f64,
+    /// Height of the foot centroid above the foot base z_f (m); the pad acts at the base.
+    pub foot_centroid_height_m: f64,
+    /// Height of the reference point R above the head centroid, a = H − z_h (m).
+    pub head_lever_m: f64,
+}
+
+fn positive(name: &'static str, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value: v,
+            allowed: "finite and > 0".into(),
+        })
+    }
+}
+
+fn non_negative(name: &'static str, v: f64) -> Result<f64> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value: v,
+            allowed: "finite and ≥ 0".into(),
+        })
+    }
+}
+
+/// Lᵀ A L for the 4×4 web matrix A acting on (v_b, θ_b, v_t, θ_t).
+fn congruence(l: &RMat4, a: &RMat4) -> RMat4 {
+    let mut out = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            let mut s = 0.0;
+            for p in 0..4 {
+                for q in 0..4 {
+                    s += l[p][i] * a[p][q] * l[q][j];
+                }
+            }
+            out[i][j] = s;
+        }
+    }
+    out
+}
+
+impl HwfSection {
+    /// Section matrices from the rail and steel data (`docs/model/track.md` §3.2, §3.6).
+    ///
+    /// Head area = head mass/ρ_s and foot area = foot mass/ρ_s (README correction 4);
+    /// h = z_wt − z_wb, e_h = z_h − z_wt, e_f = z_wb − z_f, a = H − z_h;
+    /// D = E t_w³/(12(1 − ν²)).
+    ///
+    /// Errors: [`Error::InvalidParameter`] for non-positive section data, a web top not
+    /// above its bottom, or a negative total head torsion constant J_h + J_x.
+    pub fn from_params(rail: &Rail, material: &Material) -> Result<Self> {
+        let e = positive("youngs_modulus_pa", material.youngs_modulus_pa)?;
+        let rho = positive("density_kg_per_m3", material.density_kg_per_m3)?;
+        let nu = material.poisson_ratio;
+        if !(nu.is_finite() && nu > -1.0 && nu < 0.5) {
+            return Err(Error::InvalidParameter {
+                name: "poisson_ratio",
+                value: nu,
+                allowed: "(−1, 0.5)".into(),
+            });
+        }
+        let g = material.shear_modulus_pa();
+        let eta = non_negative("rail.loss_factor", rail.loss_factor)?;
+        let mh = positive("rail.head_mass_kg_per_m", rail.head_mass_kg_per_m)?;
+        let mf = positive("rail.foot_mass_kg_per_m", rail.foot_mass_kg_per_m)?;
+        let izh = positive(
+            "rail.head_lateral_second_moment_m4",
+            rail.head_lateral_second_moment_m4,
+        )?;
+        let izf = positive(
+            "rail.foot_lateral_second_moment_m4",
+            rail.foot_lateral_second_moment_m4,
+        )?;
+        let iph = positive(
+            "rail.head_polar_second_moment_m4",
+            rail.head_polar_second_moment_m4,
+        )?;
+        let ipf = positive(
+            "rail.foot_polar_second_moment_m4",
+            rail.foot_polar_second_moment_m4,
+        )?;
+        let jh = non_negative(
+            "rail.head_torsion_constant_m4",
+            rail.head_torsion_constant_m4,
+        )?;
+        let jf = positive(
+            "rail.foot_torsion_constant_m4",
+            rail.foot_torsion_constant_m4,
+        )?;
+        let jw = non_negative("rail.web_torsion_constant_m4", rail.web_torsion_constant_m4)?;
+        let jt = positive(
+            "rail.section_torsion_constant_m4",
+            rail.section_torsion_constant_m4,
+        )?;
+        let tw = positive("rail.web_thickness_m", rail.web_thickness_m)?;
+        let zh = positive("rail.head_centroid_height_m", rail.head_centroid_height_m)?;
+        let zf = positive("rail.foot_centroid_height_m", rail.foot_centroid_height_m)?;
+        let zwb = positive("rail.web_bottom_height_m", rail.web_bottom_height_m)?;
+        let zwt = positive("rail.web_top_height_m", rail.web_top_height_m)?;
+        let height = positive("rail.height_m", rail.height_m)?;
+        let h = zwt - zwb;
+        if h.is_nan() || h <= 0.0 {
+            return Err(Error::InvalidParameter {
+                name: "rail.web_top_height_m",
+                value: zwt,
+                allowed: format!("> web bottom height {zwb}"),
+            });
+        }
+        let jx = jt - jh - jf - jw;
+        let jhead = jh + jx;
+        if jhead.is_nan() || jhead <= 0.0 {
+            return Err(Error::InvalidParameter {
+                name: "rail.section_torsion_constant_m4",
+                value: jt,
+                allowed: format!("> J_f + J_w = {}", jf + jw),
+            });
+        }
+        let e_h = zh - zwt;
+        let e_f = zwb - zf;
+        let a = height - zh;
+        let l: RMat4 = [
+            [0.0, 0.0, 1.0, e_f],
+            [0.0, 0.0, 0.0, 1.0],
+            [1.0, -e_h, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+        ];
+        let d = e * tw.powi(3) / (12.0 * (1.0 - nu * nu));
+        let h2 = h * h;
+        let kb0 = d / (h * h2);
+        let kw0: RMat4 = [
+            [12.0, 6.0 * h, -12.0, 6.0 * h],
+            [6.0 * h, 4.0 * h2, -6.0 * h, 2.0 * h2],
+            [-12.0, -6.0 * h, 12.0, -6.0 * h],
+            [6.0 * h, 2.0 * h2, -6.0 * h, 4.0 * h2],
+        ]
+        .map(|r| r.map(|x| x * kb0));
+        let kt = 2.0 * (1.0 - nu) * d / (30.0 * h);
+        let kw2: RMat4 = [
+            [36.0, 3.0 * h, -36.0, 3.0 * h],
+            [3.0 * h, 4.0 * h2, -3.0 * h, -h2],
+            [-36.0, -3.0 * h, 36.0, -3.0 * h],
+            [3.0 * h, -h2, -3.0 * h, 4.0 * h2],
+        ]
+        .map(|r| r.map(|x| x * kt));
+        let mw0 = rho * tw * h / 420.0;
+        let mw: RMat4 = [
+            [156.0, 22.0 * h, 54.0, -13.0 * h],
+            [22.0 * h, 4.0 * h2, 13.0 * h, -3.0 * h2],
+            [54.0, 13.0 * h, 156.0, -22.0 * h],
+            [-13.0 * h, -3.0 * h2, -22.0 * h, 4.0 * h2],
+        ]
+        .map(|r| r.map(|x| x * mw0));
+        let mut mass = congruence(&l, &mw);
+        let ah = mh / rho;
+        let af = mf / rho;
+        mass[0][0] += rho * ah;
+        mass[1][1] += rho * iph;
+        mass[2][2] += rho * af;
+        mass[3][3] += rho * ipf;
+        Ok(HwfSection {
+            web_bending: congruence(&l, &kw0),
+            web_twist: congruence(&l, &kw2),
+            torsion: [0.0, g * jhead, 0.0, g * jf],
+            bending: [e * izh, 0.0, e * izf, 0.0],
+            mass,
+            rotary_inertia: [rho * izh, 0.0, rho * izf, 0.0],
+            loss_factor: eta,
+            foot_centroid_height_m: zf,
+            head_lever_m: a,
+        })
+    }
+
+    /// Pad support matrix K_s = k_y* c cᵀ + k_φ* e₄e₄ᵀ, c = [0, 0, 1, −z_f]
+    /// (`docs/model/track.md` §3.2–3.3), with k_y* = k_y(1 + iη_p) and
+    /// k_φ* = k_φ(1 + iη_p), k_φ from [`Support::pad_rotational_stiffness_nm_per_rad_m`].
+    /// `damped = false` drops the loss factor (used for cut-on frequencies).
+    pub fn support_matrix(&self, support: &Support, damped: bool) -> Mat4 {
+        let loss = if damped {
+            C::new(1.0, support.pad_loss_factor)
+        } else {
+            C::new(1.0, 0.0)
+        };
+        let ky = support.pad_lateral_stiffness_n_per_m2 * loss;
+        let kphi = support.pad_rotational_stiffness_nm_per_rad_m() * loss;
+        let c = [0.0, 0.0, 1.0, -self.foot_centroid_height_m];
+        let mut ks = [[ZERO; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                ks[i][j] = ky * (c[i] * c[j]);
+            }
+        }
+        ks[3][3] += kphi;
+        ks
+    }
+
+    /// Undamped k = 0 ("cut-on") frequencies (Hz), ascending: the generalised eigenvalues
+    /// of (Z0|_{ω=0}, M0) with η = 0 (`docs/model/track.md` §3.4), for web factor c_w.
+    ///
+    /// Errors: [`Error::InvalidParameter`] for a non-positive c_w, invalid support data;
+    /// [`Error::NoConvergence`] if the 4×4 symmetric eigen-solver fails.
+    pub fn cut_on_frequencies_hz(&self, support: &Support, web_factor: f64) -> Result<[f64; 4]> {
+        positive("web factor c_w", web_factor)?;
+        check_support(support)?;
+        let ks = self.support_matrix(support, false);
+        let mut k = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                k[i][j] = web_factor * self.web_bending[i][j] + ks[i][j].re;
+            }
+        }
+        let lam = generalized_symmetric_eigenvalues(&k, &self.mass)?;
+        Ok(lam.map(|l| l.max(0.0).sqrt() / (2.0 * PI)))
+    }
+}
+
+fn check_support(support: &Support) -> Result<()> {
+    positive(
+        "support.pad_lateral_stiffness_n_per_m2",
+        support.pad_lateral_stiffness_n_per_m2,
+    )?;
+    positive(
+        "support.pad_vertical_stiffness_n_per_m2",
+        support.pad_vertical_stiffness_n_per_m2,
+    )?;
+    positive("support.pad_width_m", support.pad_width_m)?;
+    non_negative("support.pad_loss_factor", support.pad_loss_factor)?;
+    Ok(())
+}
+
+/// The support on which c_w is calibrated (`docs/model/track.md` §3.7; project decision in
+/// `docs/model/track.md` §3.7 of this repository): the deck's support with the pad
+/// stiffnesses replaced by Part 2 Table 1's soft pads (k_z1 = 50 MN/m², k_y = 9 MN/m²).
+/// Pad width and roll law stay as in the deck. c_w is a property of the rail section,
+/// so a hard-pad deck keeps the soft-pad calibration (its cut-on then sits at ≈1688 Hz).
+pub fn calibration_support(support: &Support) -> Support {
+    let (kz1, ky) = pad_stiffness_n_per_m2(PadKind::Soft);
+    Support {
+        pad: PadKind::Soft,
+        pad_vertical_stiffness_n_per_m2: kz1,
+        pad_lateral_stiffness_n_per_m2: ky,
+        ..*support
+    }
+}
+
+/// The web factor c_w such that the third undamped cut-on frequency of the section on
+/// `support` equals `target_hz` (`docs/model/track.md` §3.7 rule 1).
+///
+/// The cut-ons are non-decreasing in c_w (K_w0 is positive semidefinite; Courant–Fischer),
+/// the third one runs from its c_w → 0 value (a support mode) to ∞, so the root is unique
+/// and found by bracketing and bisection in log c_w to 1e-13 relative.
+///
+/// Errors: [`Error::InvalidParameter`] if the target is not above the c_w → 0 limit of
+/// the third cut-on, or not finite; [`Error::NoConvergence`] if no bracket is found.
+pub fn calibrate_web_factor(
+    section: &HwfSection,
+    support: &Support,
+    target_hz: f64,
+) -> Result<f64> {
+    positive("web calibration cut-on frequency (Hz)", target_hz)?;
+    let f3 = |c: f64| -> Result<f64> { Ok(section.cut_on_frequencies_hz(support, c)?[2]) };
+    let floor = f3(1e-9)?;
+    if target_hz <= floor * (1.0 + 1e-9) {
+        return Err(Error::InvalidParameter {
+            name: "web calibration cut-on frequency (Hz)",
+            value: target_hz,
+            allowed: format!("> {floor:.3} Hz (third cut-on with a web of no bending stiffness)"),
+        });
+    }
+    let mut lo = 1e-9;
+    let mut hi = 1.0;
+    let mut n = 0;
+    while f3(hi)? < target_hz {
+        lo = hi;
+        hi *= 2.0;
+        n += 1;
+        if n > 200 {
+            return Err(Error::NoConvergence {
+                what: "web-factor calibration (bracketing)",
+                detail: format!("target {target_hz} Hz not reached with c_w = {hi:e}"),
+            });
+        }
+    }
+    for _ in 0..200 {
+        let mid = (lo * hi).sqrt();
+        if f3(mid)? < target_hz {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= 1e-13 * hi {
+            break;
+        }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+/// Resolve the deck's [`WebCalibration`] to a factor c_w (–): `Factor(c)` gives c,
+/// `CutOnHz(f)` calibrates on [`calibration_support`] of the deck's support
+/// (`docs/model/track.md` §3.7).
+pub fn resolve_web_factor(
+    section: &HwfSection,
+    support: &Support,
+    calibration: WebCalibration,
+) -> Result<f64> {
+    match calibration {
+        WebCalibration::Factor(c) => positive("web factor c_w", c),
+        WebCalibration::CutOnHz(f) => {
+            calibrate_web_factor(section, &calibration_support(support), f)
+        }
+    }
+}
+
+/// Eigenvalues (ascending) of K x = λ M x, K symmetric, M symmetric positive definite:
+/// Cholesky M = R Rᵀ, then cyclic Jacobi on R⁻¹ K R⁻ᵀ.
+fn generalized_symmetric_eigenvalues(k: &RMat4, m: &RMat4) -> Result<[f64; 4]> {
+    // Cholesky (lower).
+    let mut r = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..=i {
+            let mut s = m[i][j];
+            for p in 0..j {
+                s -= r[i][p] * r[j][p];
+            }
+            if i == j {
+                if s.is_nan() || s <= 0.0 {
+                    return Err(Error::InvalidParameter {
+                        name: "HWF mass matrix",
+                        value: s,
+                        allowed: "positive definite".into(),
+                    });
+                }
+                r[i][i] = s.sqrt();
+            } else {
+                r[i][j] = s / r[j][j];
+            }
+        }
+    }
+    // Y = R⁻¹ K (forward substitution on columns), A = Y R⁻ᵀ.
+    let mut y = [[0.0; 4]; 4];
+    for col in 0..4 {
+        for i in 0..4 {
+            let mut s = k[i][col];
+            for p in 0..i {
+                s -= r[i][p] * y[p][col];
+            }
+            y[i][col] = s / r[i][i];
+        }
+    }
+    let mut a = [[0.0; 4]; 4];
+    for row in 0..4 {
+        for i in 0..4 {
+            let mut s = y[row][i];
+            for p in 0..i {
+                s -= r[i][p] * a[row][p];
+            }
+            a[row][i] = s / r[i][i];
+        }
+    }
+    // Symmetrise against round-off.
+    for i in 0..4 {
+        for j in 0..i {
+            let s = 0.5 * (a[i][j] + a[j][i]);
+            a[i][j] = s;
+            a[j][i] = s;
+        }
+    }
+    for _sweep in 0..100 {
+        let off: f64 = (0..4)
+            .flat_map(|i| (0..4).filter(move |&j| j != i).map(move |j| (i, j)))
+            .map(|(i, j)| a[i][j] * a[i][j])
+            .sum();
+        let diag: f64 = (0..4).map(|i| a[i][i] * a[i][i]).sum();
+        if off <= 1e-30 * diag {
+            let mut ev = [a[0][0], a[1][1], a[2][2], a[3][3]];
+            ev.sort_by(|x, y| x.total_cmp(y));
+            return Ok(ev);
+        }
+        for p in 0..3 {
+            for q in (p + 1)..4 {
+                if a[p][q] == 0.0 {
+                    continue;
+                }
+                let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let t = if theta == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for kk in 0..4 {
+                    let akp = a[kk][p];
+                    let akq = a[kk][q];
+                    a[kk][p] = c * akp - s * akq;
+                    a[kk][q] = s * akp + c * akq;
+                }
+                for kk in 0..4 {
+                    let apk = a[p][kk];
+                    let aqk = a[q][kk];
+                    a[p][kk] = c * apk - s * aqk;
+                    a[q][kk] = s * apk + c * aqk;
+                }
+            }
+        }
+    }
+    Err(Error::NoConvergence {
+        what: "4×4 Jacobi eigenvalues (HWF cut-ons)",
+        detail: "100 sweeps".into(),
+    })
+}
+
+/// Determinant and adjugate of a 4×4 complex matrix via the 2×2 minors of rows (0, 1) and
+/// (2, 3) (Laplace expansion); adj·m = det·I.
+pub fn det_adjugate(m: &Mat4) -> (Complex64, Mat4) {
+    let s0 = m[0][0] * m[1][1] - m[1][0] * m[0][1];
+    let s1 = m[0][0] * m[1][2] - m[1][0] * m[0][2];
+    let s2 = m[0][0] * m[1][3] - m[1][0] * m[0][3];
+    let s3 = m[0][1] * m[1][2] - m[1][1] * m[0][2];
+    let s4 = m[0][1] * m[1][3] - m[1][1] * m[0][3];
+    let s5 = m[0][2] * m[1][3] - m[1][2] * m[0][3];
+    let c5 = m[2][2] * m[3][3] - m[3][2] * m[2][3];
+    let c4 = m[2][1] * m[3][3] - m[3][1] * m[2][3];
+    let c3 = m[2][1] * m[3][2] - m[3][1] * m[2][2];
+    let c2 = m[2][0] * m[3][3] - m[3][0] * m[2][3];
+    let c1 = m[2][0] * m[3][2] - m[3][0] * m[2][2];
+    let c0 = m[2][0] * m[3][1] - m[3][0] * m[2][1];
+    let det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+    let adj = [
+        [
+            m[1][1] * c5 - m[1][2] * c4 + m[1][3] * c3,
+            -m[0][1] * c5 + m[0][2] * c4 - m[0][3] * c3,
+            m[3][1] * s5 - m[3][2] * s4 + m[3][3] * s3,
+            -m[2][1] * s5 + m[2][2] * s4 - m[2][3] * s3,
+        ],
+        [
+            -m[1][0] * c5 + m[1][2] * c2 - m[1][3] * c1,
+            m[0][0] * c5 - m[0][2] * c2 + m[0][3] * c1,
+            -m[3][0] * s5 + m[3][2] * s2 - m[3][3] * s1,
+            m[2][0] * s5 - m[2][2] * s2 + m[2][3] * s1,
+        ],
+        [
+            m[1][0] * c4 - m[1][1] * c2 + m[1][3] * c0,
+            -m[0][0] * c4 + m[0][1] * c2 - m[0][3] * c0,
+            m[3][0] * s4 - m[3][1] * s2 + m[3][3] * s0,
+            -m[2][0] * s4 + m[2][1] * s2 - m[2][3] * s0,
+        ],
+        [
+            -m[1][0] * c3 + m[1][1] * c1 - m[1][2] * c0,
+            m[0][0] * c3 - m[0][1] * c1 + m[0][2] * c0,
+            -m[3][0] * s3 + m[3][1] * s1 - m[3][2] * s0,
+            m[2][0] * s3 - m[2][1] * s1 + m[2][2] * s0,
+        ],
+    ];
+    (det, adj)
+}
+
+// ---- polynomial matrix determinant (entries of degree ≤ 2 in λ) -------------------------
+
+fn pmul2(a: &[C; 3], b: &[C; 3]) -> [C; 5] {
+    [
+        a[0] * b[0],
+        a[0] * b[1] + a[1] * b[0],
+        a[0] * b[2] + a[1] * b[1] + a[2] * b[0],
+        a[1] * b[2] + a[2] * b[1],
+        a[2] * b[2],
+    ]
+}
+
+fn minor2(a: &[C; 3], d: &[C; 3], b: &[C; 3], c: &[C; 3]) -> [C; 5] {
+    let x = pmul2(a, d);
+    let y = pmul2(b, c);
+    [
+        x[0] - y[0],
+        x[1] - y[1],
+        x[2] - y[2],
+        x[3] - y[3],
+        x[4] - y[4],
+    ]
+}
+
+fn pmul4_acc(acc: &mut [C; 9], a: &[C; 5], b: &[C; 5], sign: f64) {
+    for i in 0..5 {
+        if a[i] == ZERO {
+            continue;
+        }
+        for j in 0..5 {
+            acc[i + j] += sign * a[i] * b[j];
+        }
+    }
+}
+
+/// det of a 4×4 matrix whose entries are quadratics in λ (ascending coefficients).
+fn poly_det(m: &[[[C; 3]; 4]; 4]) -> [C; 9] {
+    let s0 = minor2(&m[0][0], &m[1][1], &m[1][0], &m[0][1]);
+    let s1 = minor2(&m[0][0], &m[1][2], &m[1][0], &m[0][2]);
+    let s2 = minor2(&m[0][0], &m[1][3], &m[1][0], &m[0][3]);
+    let s3 = minor2(&m[0][1], &m[1][2], &m[1][1], &m[0][2]);
+    let s4 = minor2(&m[0][1], &m[1][3], &m[1][1], &m[0][3]);
+    let s5 = minor2(&m[0][2], &m[1][3], &m[1][2], &m[0][3]);
+    let c5 = minor2(&m[2][2], &m[3][3], &m[3][2], &m[2][3]);
+    let c4 = minor2(&m[2][1], &m[3][3], &m[3][1], &m[2][3]);
+    let c3 = minor2(&m[2][1], &m[3][2], &m[3][1], &m[2][2]);
+    let c2 = minor2(&m[2][0], &m[3][3], &m[3][0], &m[2][3]);
+    let c1 = minor2(&m[2][0], &m[3][2], &m[3][0], &m[2][2]);
+    let c0 = minor2(&m[2][0], &m[3][1], &m[3][0], &m[2][1]);
+    let mut det = [ZERO; 9];
+    pmul4_acc(&mut det, &s0, &c5, 1.0);
+    pmul4_acc(&mut det, &s1, &c4, -1.0);
+    pmul4_acc(&mut det, &s2, &c3, 1.0);
+    pmul4_acc(&mut det, &s3, &c2, 1.0);
+    pmul4_acc(&mut det, &s4, &c1, -1.0);
+    pmul4_acc(&mut det, &s5, &c0, 1.0);
+    det
+}
+
+/// Railhead lateral/torsional receptances at R (`docs/model/track.md` §3.5), order
+/// (w2, φ) ← (T, M).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralReceptance {
+    /// H22 = c_Rᵀ G c_R: lateral displacement per lateral force (m/N).
+    pub h22: Complex64,
+    /// H24 = c_Rᵀ G e₂: lateral displacement per moment (m/(N m) = rad/N).
+    pub h24: Complex64,
+    /// H42 = e₂ᵀ G c_R: rotation per lateral force (rad/N); equals H24 by reciprocity.
+    pub h42: Complex64,
+    /// H44 = e₂ᵀ G e₂: rotation per moment (rad/(N m)).
+    pub h44: Complex64,
+}
+
+/// The six admissible free waves of the HWF model at one frequency and their residue
+/// matrices (`docs/model/track.md` §3.4): q(x) = Σ_n R_n e^{−ik_n|x|} Q.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralWaves {
+    /// Wavenumbers k_n (1/m), Im k_n < 0 (Re k_n > 0 if Im k_n = 0).
+    pub wavenumbers_per_m: [Complex64; 6],
+    /// R_n = −i adj Z(k_n)/(d det Z/dk)(k_n), per wave (units of G).
+    pub residues: [Mat4; 6],
+}
+
+impl LateralWaves {
+    /// G(x) = Σ_n R_n e^{−ik_n|x|} (4×4; `docs/model/track.md` §3.4), x in m.
+    pub fn transfer_matrix(&self, x_m: f64) -> Mat4 {
+        let ax = x_m.abs();
+        let mut g = [[ZERO; 4]; 4];
+        for (k, r) in self.wavenumbers_per_m.iter().zip(self.residues.iter()) {
+            let ph = (C::new(0.0, -1.0) * k * ax).exp();
+            for i in 0..4 {
+                for j in 0..4 {
+                    g[i][j] += r[i][j] * ph;
+                }
+            }
+        }
+        g
+    }
+}
+
+/// The head–web–foot rail on its pad, with everything that does not depend on frequency
+/// precomputed (`docs/model/track.md` §3.2–3.5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralTrack {
+    section: HwfSection,
+    web_factor: f64,
+    cut_ons_hz: [f64; 4],
+    /// Z4 diagonal (complex, with η_r).
+    z4: [C; 4],
+    /// Z2 frequency-independent part (complex).
+    z2k: Mat4,
+    /// Z0 frequency-independent part (complex; web with c_w, support).
+    z0k: Mat4,
+}
+
+impl LateralTrack {
+    /// Build from the deck: section from `rail`/`material`, c_w from
+    /// `rail.web_calibration` (see [`resolve_web_factor`]), support from `support`.
+    pub fn new(rail: &Rail, material: &Material, support: &Support) -> Result<Self> {
+        let section = HwfSection::from_params(rail, material)?;
+        let cw = resolve_web_factor(&section, support, rail.web_calibration)?;
+        Self::with_web_factor(section, support, cw)
+    }
+
+    /// Build with an explicit web factor c_w (–).
+    pub fn with_web_factor(
+        section: HwfSection,
+        support: &Support,
+        web_factor: f64,
+    ) -> Result<Self> {
+        let cut_ons_hz = section.cut_on_frequencies_hz(support, web_factor)?;
+        let loss = C::new(1.0, section.loss_factor);
+        let ks = section.support_matrix(support, true);
+        let mut z2k = [[ZERO; 4]; 4];
+        let mut z0k = [[ZERO; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                z2k[i][j] = loss * section.web_twist[i][j];
+                z0k[i][j] = loss * (web_factor * section.web_bending[i][j]) + ks[i][j];
+            }
+            z2k[i][i] += loss * section.torsion[i];
+        }
+        let z4 = section.bending.map(|b| loss * b);
+        Ok(LateralTrack {
+            section,
+            web_factor,
+            cut_ons_hz,
+            z4,
+            z2k,
+            z0k,
+        })
+    }
+
+    /// The web factor c_w in use (–) (`docs/model/track.md` §3.7).
+    pub fn web_factor(&self) -> f64 {
+        self.web_factor
+    }
+
+    /// The section matrices.
+    pub fn section(&self) -> &HwfSection {
+        &self.section
+    }
+
+    /// Undamped k = 0 cut-on frequencies (Hz), ascending, with this support and c_w
+    /// (`docs/model/track.md` §3.4).
+    pub fn cut_on_frequencies_hz(&self) -> [f64; 4] {
+        self.cut_ons_hz
+    }
+
+    /// Z(λ) entries as quadratics in λ = k² at angular frequency ω (rad/s).
+    fn z_poly(&self, omega: f64) -> [[[C; 3]; 4]; 4] {
+        let w2 = omega * omega;
+        let s = &self.section;
+        let mut p = [[[ZERO; 3]; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                p[i][j][0] = self.z0k[i][j] - w2 * s.mass[i][j];
+                p[i][j][1] = self.z2k[i][j];
+            }
+            p[i][i][1] -= w2 * s.rotary_inertia[i];
+            p[i][i][2] = self.z4[i];
+        }
+        p
+    }
+
+    /// Dynamic stiffness Z(k, ω) = Z0 + k²Z2 + k⁴Z4 (per metre; `docs/model/track.md` §3.2)
+    /// at wavenumber k (1/m, complex) and frequency `freq_hz`.
+    pub fn dynamic_stiffness(&self, freq_hz: f64, k: Complex64) -> Result<Mat4> {
+        let omega = angular_frequency(freq_hz)?;
+        Ok(eval_z(&self.z_poly(omega), k * k).0)
+    }
+
+    /// The six free waves with Im k < 0 and their residues (`docs/model/track.md` §3.4,
+    /// route B).
+    ///
+    /// Errors: [`Error::InvalidParameter`] for a bad frequency, [`Error::NoConvergence`]
+    /// if the roots are not found, [`Error::Singular`] at a multiple root.
+    pub fn waves(&self, freq_hz: f64) -> Result<LateralWaves> {
+        let omega = angular_frequency(freq_hz)?;
+        let zp = self.z_poly(omega);
+        let det = poly_det(&zp);
+        let mut lam = [ZERO; 6];
+        aberth_roots(&det[..7], &mut lam, AberthOptions::default())?;
+        let mut ks = [ZERO; 6];
+        let mut res = [[[ZERO; 4]; 4]; 6];
+        for n in 0..6 {
+            let mut l = lam[n];
+            // Newton polishing on det Z(λ) evaluated from the matrix (Jacobi's formula:
+            // d det/dλ = tr(adj Z · dZ/dλ)); the last adjugate gives the residue.
+            let (mut z, mut dz) = eval_z(&zp, l);
+            let (mut d, mut adj) = det_adjugate(&z);
+            let mut dd = trace_product(&adj, &dz);
+            for _ in 0..2 {
+                if dd == ZERO || !dd.is_finite() {
+                    break;
+                }
+                let step = d / dd;
+                if !step.is_finite() || step.norm() <= 1e-15 * l.norm() {
+                    break;
+                }
+                l -= step;
+                (z, dz) = eval_z(&zp, l);
+                (d, adj) = det_adjugate(&z);
+                dd = trace_product(&adj, &dz);
+            }
+            if dd == ZERO || !dd.is_finite() {
+                // Fall back on the polynomial derivative.
+                dd = eval_with_derivative(&det[..7], l).1;
+            }
+            if dd == ZERO || !dd.is_finite() {
+                return Err(Error::Singular {
+                    what: "HWF dispersion (multiple root)",
+                    freq_hz,
+                });
+            }
+            let k = decaying_root(l);
+            // Residue of Z⁻¹ at k: adj/(d det/dk), d det/dk = 2k d det/dλ; times −i.
+            let f = C::new(0.0, -1.0) / (2.0 * k * dd);
+            ks[n] = k;
+            for i in 0..4 {
+                for j in 0..4 {
+                    res[n][i][j] = adj[i][j] * f;
+                }
+            }
+        }
+        Ok(LateralWaves {
+            wavenumbers_per_m: ks,
+            residues: res,
+        })
+    }
+
+    /// Point receptance matrix G(ω) = q(0)/Q (4×4, DOFs [u_h, φ_h, u_f, φ_f];
+    /// `docs/model/track.md` §3.4).
+    pub fn point_receptance_matrix(&self, freq_hz: f64) -> Result<Mat4> {
+        Ok(self.waves(freq_hz)?.transfer_matrix(0.0))
+    }
+
+    /// Railhead receptances H22, H24, H42, H44 at R (`docs/model/track.md` §3.5):
+    /// c_R = [1, a, 0, 0], e₂ = [0, 1, 0, 0].
+    pub fn railhead_receptance(&self, freq_hz: f64) -> Result<LateralReceptance> {
+        let g = self.point_receptance_matrix(freq_hz)?;
+        Ok(railhead_from_matrix(&g, self.section.head_lever_m))
+    }
+}
+
+/// H22, H24, H42, H44 from the 4×4 point receptance G and the head lever a (m)
+/// (`docs/model/track.md` §3.5).
+pub fn railhead_from_matrix(g: &Mat4, a: f64) -> LateralReceptance {
+    LateralReceptance {
+        h22: g[0][0] + a * (g[0][1] + g[1][0]) + a * a * g[1][1],
+        h24: g[0][1] + a * g[1][1],
+        h42: g[1][0] + a * g[1][1],
+        h44: g[1][1],
+    }
+}
+
+fn eval_z(p: &[[[C; 3]; 4]; 4], l: C) -> (Mat4, Mat4) {
+    let mut z = [[ZERO; 4]; 4];
+    let mut dz = [[ZERO; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            let q = &p[i][j];
+            z[i][j] = q[0] + l * (q[1] + l * q[2]);
+            dz[i][j] = q[1] + 2.0 * l * q[2];
+        }
+    }
+    (z, dz)
+}
+
+fn trace_product(a: &Mat4, b: &Mat4) -> C {
+    let mut s = ZERO;
+    for i in 0..4 {
+        for j in 0..4 {
+            s += a[i][j] * b[j][i];
+        }
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn adjugate_identity() {
+        let m: Mat4 = [
+            [
+                C::new(2.0, 0.1),
+                C::new(-1.0, 0.0),
+                C::new(0.3, 0.2),
+                C::new(0.0, 1.0),
+            ],
+            [
+                C::new(0.5, 0.0),
+                C::new(3.0, -0.2),
+                C::new(-0.7, 0.0),
+                C::new(1.1, 0.0),
+            ],
+            [
+                C::new(0.0, 0.4),
+                C::new(0.9, 0.0),
+                C::new(4.0, 0.0),
+                C::new(-2.0, 0.3),
+            ],
+            [
+                C::new(1.0, 0.0),
+                C::new(0.0, -0.6),
+                C::new(0.2, 0.0),
+                C::new(1.5, 0.5),
+            ],
+        ];
+        let (d, adj) = det_adjugate(&m);
+        for i in 0..4 {
+            for j in 0..4 {
+                let s: C = (0..4).map(|p| adj[i][p] * m[p][j]).sum();
+                let e = if i == j { d } else { ZERO };
+                assert!((s - e).norm() < 1e-12 * d.norm(), "({i},{j})");
+            }
+        }
+    }
+
+    #[test]
+    fn polynomial_determinant_matches_pointwise() {
+        let m = crate::params::Model::reference();
+        let t = LateralTrack::new(&m.rail, &m.material, &m.support).unwrap();
+        let zp = t.z_poly(2.0 * PI * 800.0);
+        let det = poly_det(&zp);
+        assert_eq!(det[7], ZERO);
+        assert_eq!(det[8], ZERO);
+        for &l in &[C::new(-30.0, 1.0), C::new(50.0, -3.0), C::new(0.0, 200.0)] {
+            let (z, _) = eval_z(&zp, l);
+            let (d, _) = det_adjugate(&z);
+            let dp = crate::numerics::poly::eval(&det[..7], l);
+            assert!((d - dp).norm() < 1e-9 * d.norm(), "{d} vs {dp}");
+        }
+    }
+
+    #[test]
+    fn jacobi_generalized_eigen() {
+        // K = diag(4, 9), M = I → eigenvalues 4, 9 (padded with a 2×2 block).
+        let k = [
+            [4.0, 0.0, 0.0, 0.0],
+            [0.0, 9.0, 0.0, 0.0],
+            [0.0, 0.0, 2.0, 1.0],
+            [0.0, 0.0, 1.0, 2.0],
+        ];
+        let m = [
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        let ev = generalized_symmetric_eigenvalues(&k, &m).unwrap();
+        let exact = [1.0, 3.0, 4.0, 9.0];
+        for (a, b) in ev.iter().zip(exact.iter()) {
+            assert!((a - b).abs() < 1e-12);
+        }
+    }
+}

@@ -1,1 +1,165 @@
 //! The receptance matrix at the railhead reference point and at a contact offset y_C (`docs/model/track.md` §4).
+//!
+//! [`Track`] is built once from a [`Model`] (section matrices, support, calibrated web
+//! factor c_w, cut-on frequencies); [`Track::at`] then evaluates the rail receptances at
+//! one frequency.
+
+use crate::error::{Error, Result};
+use crate::params::Model;
+use crate::track::lateral_torsional::{
+    railhead_from_matrix, LateralReceptance, LateralTrack, LateralWaves, Mat4,
+};
+use crate::track::vertical::{vertical_cut_on_frequencies_hz, VerticalProperties, VerticalWaves};
+use num_complex::Complex64;
+
+/// The rail on its continuous support: the vertical beam (`docs/model/track.md` §2) and the
+/// lateral/torsional head–web–foot model (§3), with all frequency-independent work done.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Track {
+    vertical: VerticalProperties,
+    lateral: LateralTrack,
+}
+
+/// Rail receptances at the railhead reference point R at one frequency (SI), in the
+/// conventions of `docs/model/conventions.md` (w3 and N positive downwards, φ positive
+/// when the gauge side goes down).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RailReceptance {
+    /// Frequency (Hz).
+    pub freq_hz: f64,
+    /// Lateral H22 = w2/T (m/N) (`docs/model/track.md` §3.5).
+    pub h22: Complex64,
+    /// Vertical H33 = w3/N (m/N) (§2.3).
+    pub h33: Complex64,
+    /// Torsional H44 = φ/M (rad/(N m)) (§3.5).
+    pub h44: Complex64,
+    /// Cross term H24 = w2/M = φ/T (rad/N = m/(N m)) (§3.5; reciprocity H42 = H24).
+    pub h24: Complex64,
+}
+
+impl RailReceptance {
+    /// H_R of `docs/model/track.md` §4.1: (w2, w3, φ) = H_R (T, N, M),
+    /// [[H22, 0, H24], [0, H33, 0], [H24, 0, H44]].
+    pub fn reference_matrix(&self) -> [[Complex64; 3]; 3] {
+        let z = Complex64::new(0.0, 0.0);
+        [
+            [self.h22, z, self.h24],
+            [z, self.h33, z],
+            [self.h24, z, self.h44],
+        ]
+    }
+
+    /// H_C of `docs/model/track.md` §4.2 for a contact at lateral offset `y_c_m` (m) from
+    /// the centreline on the top of the head: (w2C, w3C, φ) from (T, N_C, M_extra),
+    /// [[H22, y H24, H24], [y H24, H33 + y² H44, y H44], [H24, y H44, H44]].
+    /// (w2C = w2 + (z_C − H)φ is taken as w2, i.e. z_C ≈ H.)
+    pub fn at_offset(&self, y_c_m: f64) -> [[Complex64; 3]; 3] {
+        let y = y_c_m;
+        [
+            [self.h22, y * self.h24, self.h24],
+            [y * self.h24, self.h33 + y * y * self.h44, y * self.h44],
+            [self.h24, y * self.h44, self.h44],
+        ]
+    }
+}
+
+impl Track {
+    /// Build from the model: vertical beam properties (§2.1), HWF section, support, and the
+    /// web factor c_w resolved from `model.rail.web_calibration` (§3.7; calibration on the
+    /// soft-pad support, see [`crate::track::lateral_torsional::calibration_support`]).
+    ///
+    /// Errors: [`Error::InvalidParameter`] for out-of-range parameters,
+    /// [`Error::NoConvergence`] if the calibration fails.
+    pub fn new(model: &Model) -> Result<Self> {
+        let vertical =
+            VerticalProperties::from_params(&model.rail, &model.material, &model.support)?;
+        let lateral = LateralTrack::new(&model.rail, &model.material, &model.support)?;
+        Ok(Track { vertical, lateral })
+    }
+
+    /// Build from already-constructed parts (e.g. with an explicit c_w or modified beam).
+    pub fn from_parts(vertical: VerticalProperties, lateral: LateralTrack) -> Self {
+        Track { vertical, lateral }
+    }
+
+    /// The receptances at R at `freq_hz` (Hz, > 0) (`docs/model/track.md` §4.1).
+    ///
+    /// Errors: [`Error::InvalidParameter`] for a non-positive or non-finite frequency;
+    /// [`Error::NoConvergence`] / [`Error::Singular`] from the lateral root finder.
+    pub fn at(&self, freq_hz: f64) -> Result<RailReceptance> {
+        let h33 = self.vertical.point_receptance(freq_hz)?;
+        let LateralReceptance { h22, h24, h42, h44 } = self.lateral.railhead_receptance(freq_hz)?;
+        Ok(RailReceptance {
+            freq_hz,
+            h22,
+            h33,
+            h44,
+            // Symmetrise the round-off (|H24 − H42| ~ 1e-13 relative).
+            h24: 0.5 * (h24 + h42),
+        })
+    }
+
+    /// Vertical transfer receptance w(x)/F (m/N) at distance `x_m` from the load
+    /// (`docs/model/track.md` §2.3).
+    pub fn vertical_transfer(&self, freq_hz: f64, x_m: f64) -> Result<Complex64> {
+        self.vertical.transfer_receptance(freq_hz, x_m)
+    }
+
+    /// The two vertical free waves and their amplitudes (§2.2–2.3).
+    pub fn vertical_waves(&self, freq_hz: f64) -> Result<VerticalWaves> {
+        self.vertical.waves(freq_hz)
+    }
+
+    /// The six lateral/torsional free waves and residues (§3.4).
+    pub fn lateral_waves(&self, freq_hz: f64) -> Result<LateralWaves> {
+        self.lateral.waves(freq_hz)
+    }
+
+    /// Lateral/torsional receptances at R including both cross terms H24 and H42 (§3.5).
+    pub fn lateral_receptance(&self, freq_hz: f64) -> Result<LateralReceptance> {
+        self.lateral.railhead_receptance(freq_hz)
+    }
+
+    /// Lateral/torsional transfer receptances at R at distance `x_m` along the rail (§3.4–3.5).
+    pub fn lateral_transfer(&self, freq_hz: f64, x_m: f64) -> Result<LateralReceptance> {
+        if !x_m.is_finite() {
+            return Err(Error::InvalidParameter {
+                name: "x_m",
+                value: x_m,
+                allowed: "finite".into(),
+            });
+        }
+        let g: Mat4 = self.lateral.waves(freq_hz)?.transfer_matrix(x_m);
+        Ok(railhead_from_matrix(
+            &g,
+            self.lateral.section().head_lever_m,
+        ))
+    }
+
+    /// Undamped lateral/torsional k = 0 cut-on frequencies (Hz) with the deck's support and
+    /// c_w, ascending (§3.4, §3.6): rail sway, rail roll, web bending, and a fourth mode.
+    pub fn lateral_cut_on_frequencies_hz(&self) -> [f64; 4] {
+        self.lateral.cut_on_frequencies_hz()
+    }
+
+    /// Undamped vertical k = 0 frequencies (Hz): rail and sleeper masses on pad and ballast
+    /// (§1.4).
+    pub fn vertical_cut_on_frequencies_hz(&self) -> [f64; 2] {
+        vertical_cut_on_frequencies_hz(&self.vertical)
+    }
+
+    /// The web-bending stiffness factor c_w in use (–) (§3.7).
+    pub fn web_factor(&self) -> f64 {
+        self.lateral.web_factor()
+    }
+
+    /// The vertical beam properties.
+    pub fn vertical(&self) -> &VerticalProperties {
+        &self.vertical
+    }
+
+    /// The lateral/torsional model.
+    pub fn lateral(&self) -> &LateralTrack {
+        &self.lateral
+    }
+}
