@@ -112,7 +112,9 @@ impl Default for AberthOptions {
 ///
 /// started from n points on the circle of radius (|c0|/|cn|)^{1/n} (the geometric mean of
 /// the root moduli) at angles 2πj/n + 0.4 (deterministic), then polished by one Newton
-/// step each. Returns the number of sweeps.
+/// step each. A root is converged when its correction is below `relative_tolerance`
+/// or when |p(z)| ≤ 8nε Σ|c_i||z|ⁱ (the rounding level of Horner's rule: nothing more can
+/// be resolved). Returns the number of sweeps.
 ///
 /// Errors: [`Error::InvalidParameter`] for a zero or non-finite leading coefficient or a
 /// short `roots`; [`Error::NoConvergence`] if the tolerance is not met in
@@ -163,6 +165,7 @@ pub fn aberth_roots(
     }
     let tol = opts.relative_tolerance;
     let tiny = f64::MIN_POSITIVE.sqrt();
+    let rounding = 8.0 * m as f64 * f64::EPSILON;
     let mut converged = vec_flags(m);
     for it in 1..=opts.max_iterations {
         let mut all = true;
@@ -172,7 +175,8 @@ pub fn aberth_roots(
             }
             let z = roots[j];
             let (p, dp) = eval_with_derivative(c, z);
-            if p.norm() == 0.0 {
+            // Backward-error stop: |p(z)| at the rounding level of Horner's rule.
+            if p.norm() <= rounding * eval_abs(c, z.norm()) {
                 converged[j] = true;
                 continue;
             }
@@ -217,6 +221,11 @@ pub fn aberth_roots(
             opts.max_iterations
         ),
     })
+}
+
+/// Σ |c_i| rⁱ: the scale of the rounding error of Horner's rule at |z| = r.
+fn eval_abs(c: &[Complex64], r: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, ci| acc * r + ci.norm())
 }
 
 /// Convergence flags for up to 16 roots without heap allocation in the common case.

@@ -710,10 +710,13 @@ impl LateralTrack {
         let mut ks = [ZERO; 6];
         let mut res = [[[ZERO; 4]; 4]; 6];
         for n in 0..6 {
-            let mut l = lam[n];
+            let l0 = lam[n];
+            let mut l = l0;
             // Newton polishing on det Z(λ) evaluated from the matrix (Jacobi's formula:
-            // d det/dλ = tr(adj Z · dZ/dλ)); the last adjugate gives the residue.
-            let (mut z, mut dz) = eval_z(&zp, l);
+            // d det/dλ = tr(adj Z · dZ/dλ)); the last adjugate gives the residue. A step
+            // that would move the root by more than 1e-6 relative is refused (it would be
+            // heading for a neighbouring root; the Aberth value is then kept).
+            let (z, dz) = eval_z(&zp, l);
             let (mut d, mut adj) = det_adjugate(&z);
             let mut dd = trace_product(&adj, &dz);
             for _ in 0..2 {
@@ -724,8 +727,12 @@ impl LateralTrack {
                 if !step.is_finite() || step.norm() <= 1e-15 * l.norm() {
                     break;
                 }
-                l -= step;
-                (z, dz) = eval_z(&zp, l);
+                let cand = l - step;
+                if (cand - l0).norm() > 1e-6 * l0.norm() {
+                    break;
+                }
+                l = cand;
+                let (z, dz) = eval_z(&zp, l);
                 (d, adj) = det_adjugate(&z);
                 dd = trace_product(&adj, &dz);
             }
