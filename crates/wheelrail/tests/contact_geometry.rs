@@ -1,6 +1,8 @@
 //! Conformal geometry and Hertz contact against `shared/model/contact.md` §2.6 and §7
 //! checks 1, 2, 41; README corrections 2 and 3.
 
+#![allow(clippy::needless_range_loop)] // index loops over matrix entries read best in tests
+
 use wheelrail::geometry::hertz::Hertz;
 use wheelrail::geometry::ConformalGeometry;
 use wheelrail::params::Model;

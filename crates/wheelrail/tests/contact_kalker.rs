@@ -1,6 +1,8 @@
 //! Kalker coefficients against `shared/model/contact.md` §3.2 and §7 check 42, with
 //! README correction 2.
 
+#![allow(clippy::needless_range_loop)] // index loops over matrix entries read best in tests
+
 use wheelrail::contact::kalker::{
     table_node, table_node_a_ge_b, table_poisson_nodes, KalkerCoefficients,
 };
