@@ -19,6 +19,7 @@
 //! | [`track`] | vertical Timoshenko and lateral/torsional head–web–foot receptances | `docs/model/track.md` |
 //! | [`coupling`] | closed loop A(ω)x = b(ω) | `docs/model/coupling.md` |
 //! | [`wear`] | frictional power, Frederick–Valdivia, wear modes | `docs/model/coupling.md` |
+//! | [`stability`] | argument principle on det A(iω) with causal damping | `docs/model/stability.md` |
 //! | [`numerics`] | Carlson integrals, polynomial roots, quadrature, small complex LU | — |
 //!
 //! Frames, signs, units and the harmonic convention e^{iωt} are fixed once in
@@ -31,6 +32,7 @@ pub mod error;
 pub mod geometry;
 pub mod numerics;
 pub mod params;
+pub mod stability;
 pub mod track;
 pub mod wear;
 

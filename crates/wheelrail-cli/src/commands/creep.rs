@@ -1,19 +1,134 @@
-//! `wheelrail creep`.
+//! `wheelrail creep`: the steady creep forces and the linearised contact law at one frequency.
 
+use serde_json::json;
+use wheelrail::contact::{LinearisedLaw, SteadyForces};
+use wheelrail::coupling::case::{ContactModel, SinglePointCase, TwoPointCase};
+
+use crate::output::cpair;
 use crate::{CliError, DeckArgs};
 
-/// Placeholder until the physics lands.
+/// Steady forces, W0 and the linearised law Q′ = S·[ξ′x, ξ′y, ξ′s] + p·P′ at one frequency.
 #[derive(clap::Args, Debug)]
 pub struct CreepCmd {
+    /// Contact model.
+    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point"])]
+    model: String,
+    /// Frequency at which the law is linearised (Hz); matters for transient creep.
+    #[arg(long, default_value_t = 1000.0)]
+    freq_hz: f64,
     /// Print JSON.
     #[arg(long)]
     json: bool,
 }
 
+/// The JSON object of one contact: steady forces, S (rows Qx, Qy, Mz; columns ξx, ξy, ξs)
+/// and the load term, complex numbers as [re, im].
+pub fn law_json(steady: &SteadyForces, law: &LinearisedLaw) -> serde_json::Value {
+    let s: Vec<serde_json::Value> = law
+        .s_matrix
+        .iter()
+        .map(|row| serde_json::Value::Array(row.iter().map(|z| cpair(*z)).collect()))
+        .collect();
+    json!({
+        "qx0_n": steady.qx0_n,
+        "qy0_n": steady.qy0_n,
+        "mz0_nm": steady.mz0_nm,
+        "w0_w": steady.w0_w,
+        "s_matrix": s,
+        "s_matrix_units": [["N", "N", "N m"], ["N", "N", "N m"], ["N m", "N m", "N m^2"]],
+        "load_term": law.load_term.iter().map(|z| cpair(*z)).collect::<Vec<_>>(),
+        "load_term_units": ["-", "-", "m"],
+    })
+}
+
+fn print_law(name: &str, steady: &SteadyForces, law: &LinearisedLaw) {
+    println!("{name}");
+    println!(
+        "  steady: Qx0 = {:.1} N, Qy0 = {:.1} N, Mz0 = {:.3} N m, W0 = {:.2} W",
+        steady.qx0_n, steady.qy0_n, steady.mz0_nm, steady.w0_w
+    );
+    println!("  S (rows Qx [N], Qy [N], Mz [N m]; columns xi_x, xi_y, xi_s [1/m]):");
+    for row in &law.s_matrix {
+        let cells: Vec<String> = row
+            .iter()
+            .map(|z| format!("{:>11.4e} {:+.4e}i", z.re, z.im))
+            .collect();
+        println!("    {}", cells.join("   "));
+    }
+    let p: Vec<String> = law
+        .load_term
+        .iter()
+        .map(|z| format!("{:.4e} {:+.4e}i", z.re, z.im))
+        .collect();
+    println!("  load term dQ/dP (-, -, m): {}", p.join(", "));
+}
+
 impl CreepCmd {
     /// Run.
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
-        let _ = (self.json, super::load_deck(args)?);
-        Err(CliError::Run("not implemented yet".into()))
+        let deck = super::load_deck(args)?;
+        let model = deck.validate()?;
+        if !(self.freq_hz.is_finite() && self.freq_hz > 0.0) {
+            return Err(CliError::Usage(format!(
+                "--freq-hz {} must be a finite frequency > 0 Hz",
+                self.freq_hz
+            )));
+        }
+        let which = ContactModel::from_name(&self.model)
+            .ok_or_else(|| CliError::Usage(format!("unknown model `{}`", self.model)))?;
+        let out = match which {
+            ContactModel::TwoPoint => {
+                let case = TwoPointCase::new(&model)?;
+                let laws = case.laws(self.freq_hz)?;
+                let pts = &case.contact.points;
+                if !self.json {
+                    for (i, n) in ["A", "B"].iter().enumerate() {
+                        print_law(
+                            &format!(
+                                "point {n}: y = {:.2} mm, xi_x0 = {:.4e}, xi_y0 = {:.4e}",
+                                pts[i].y_m * 1e3,
+                                pts[i].law.creepages.longitudinal,
+                                pts[i].law.creepages.lateral
+                            ),
+                            &pts[i].law.steady,
+                            &laws[i],
+                        );
+                    }
+                    return Ok(());
+                }
+                let mut a = law_json(&pts[0].law.steady, &laws[0]);
+                let mut b = law_json(&pts[1].law.steady, &laws[1]);
+                for (v, p) in [(&mut a, &pts[0]), (&mut b, &pts[1])] {
+                    if let Some(o) = v.as_object_mut() {
+                        o.insert("y_m".into(), json!(p.y_m));
+                        o.insert("xi_x0".into(), json!(p.law.creepages.longitudinal));
+                        o.insert("xi_y0".into(), json!(p.law.creepages.lateral));
+                        o.insert("hertz_stiffness_n_per_m".into(), json!(p.law.hertz.stiffness_n_per_m));
+                    }
+                }
+                let total_w0 = pts[0].law.steady.w0_w + pts[1].law.steady.w0_w;
+                json!({"model": which.name(), "freq_hz": self.freq_hz, "a": a, "b": b, "w0_w": total_w0})
+            }
+            _ => {
+                let case = SinglePointCase::new(&model, which)?;
+                let law = case.law(self.freq_hz)?;
+                if !self.json {
+                    print_law(
+                        &format!("{} law at {} Hz", which.name(), self.freq_hz),
+                        &case.steady,
+                        &law,
+                    );
+                    return Ok(());
+                }
+                let mut v = law_json(&case.steady, &law);
+                if let Some(o) = v.as_object_mut() {
+                    o.insert("model".into(), json!(which.name()));
+                    o.insert("freq_hz".into(), json!(self.freq_hz));
+                }
+                v
+            }
+        };
+        println!("{}", crate::output::json_string(&out)?);
+        Ok(())
     }
 }
