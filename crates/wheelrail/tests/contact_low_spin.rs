@@ -543,3 +543,59 @@ fn contact_md_reference_numbers_use_its_solver_coefficients() {
         }
     }
 }
+
+#[test]
+fn check_20_saturation_near_5_mrad() {
+    // contact.md §7 check 20: low-spin steady forces approach saturation at a misalignment
+    // (lateral creepage) of about 5 mrad. Pure lateral creepage, spin kept.
+    let base = reference_law(1.0);
+    let ratio = |xi_y: f64| {
+        let l = law_with(Creepages {
+            longitudinal: 0.0,
+            lateral: xi_y,
+            spin_per_m: base.creepages.spin_per_m,
+        });
+        l.steady.qx0_n.hypot(l.steady.qy0_n) / l.friction_limit_n()
+    };
+    let mut prev = 0.0;
+    for mrad in [0.5, 1.0, 2.0, 3.0, 4.0, 5.0] {
+        let r = ratio(-mrad * 1e-3);
+        assert!(r >= prev);
+        prev = r;
+    }
+    assert!(ratio(-1e-3) < 0.7);
+    assert!(ratio(-5e-3) > 0.99);
+}
+
+#[test]
+fn print_low_spin_numbers() {
+    for kh in [1.0, 2.0] {
+        let l = reference_law(kh);
+        let s = l.secant();
+        let t = l.tangent();
+        let p = l.load_derivative();
+        println!(
+            "kH={kh}: f = ({:.4e}, {:.4e}, {:.4e}) F_lin = ({:.0}, {:.0}) u = {:.4} eps = {:.4} Q0 = ({:.0}, {:.0}) W0 = {:.1}",
+            l.coefficients.f11_n, l.coefficients.f22_n, l.coefficients.f23_nm,
+            l.linear_force_n[0], l.linear_force_n[1], l.saturation_ratio, l.secant_factor,
+            l.steady.qx0_n, l.steady.qy0_n, l.steady.w0_w
+        );
+        println!("  secant = {s:.4?}\n  tangent = {t:.4?}\n  p = {p:.4?}");
+        let lw = l
+            .linearise(1000.0, Linearisation::Secant, &Transient::Brush)
+            .unwrap();
+        println!(
+            "  secant S at 1 kHz: Sxx = {:.4e}, Syy = {:.4e}, s_y = {:.4e}",
+            lw.s_matrix[0][0], lw.s_matrix[1][1], lw.s_matrix[1][2]
+        );
+    }
+    let tp = TwoPointContact::new(&Model::reference()).unwrap();
+    for p in tp.points {
+        let l = p.law;
+        println!(
+            "two-point y = {:.2} mm: xi = ({:.4e}, {:.4e}) F_lin = ({:.0}, {:.0}) u = {:.3} eps = {:.4} Q0 = ({:.0}, {:.0}) W0 = {:.1} p = {:.4?}",
+            p.y_m * 1e3, l.creepages.longitudinal, l.creepages.lateral, l.linear_force_n[0], l.linear_force_n[1],
+            l.saturation_ratio, l.secant_factor, l.steady.qx0_n, l.steady.qy0_n, l.steady.w0_w, l.load_derivative()
+        );
+    }
+}

@@ -1,10 +1,10 @@
-//! Kalker's linear creep coefficients C11, C22, C23, C33 (`docs/model/contact.md` §3).
+//! Kalker's linear creep coefficients C11, C22, C23, C33 (`docs/model/contact.md` §§3.1–3.2).
 //!
 //! Kalker's linear theory for a Hertzian ellipse with semi-axes a (rolling) and b
 //! (lateral), c = √(ab), forces on the wheel (contact.md §3.1):
 //! Q_x = −G c² C11 ξx, Q_y = −G c² C22 ξy − G c³ C23 ξs, M_z = G c³ C23 ξy − G c⁴ C33 ξs.
 //!
-//! Sources and rules (`docs/model/contact.md` §3 gives the full account):
+//! Sources and rules (`docs/model/contact.md` §3.2 gives the full account):
 //!
 //! - Table for a ≤ b (g = a/b = 0.1 … 1.0) and for a ≥ b (b/a = 0.1 … 1.0), columns
 //!   ν = 0, 0.25, 0.5: C11, C22, C23 from Kalker's Table E.3 as coded in
@@ -172,7 +172,7 @@ fn asymptote_a_gt_b(h: f64, nu: f64) -> [f64; 3] {
 
 impl KalkerCoefficients {
     /// Coefficients at ellipse ratio g = a/b > 0 and Poisson's ratio 0 ≤ ν ≤ 0.5 by the
-    /// rules of the module documentation (`docs/model/contact.md` §3).
+    /// rules of the module documentation (`docs/model/contact.md` §§3.1–3.2).
     pub fn new(g: f64, poisson_ratio: f64) -> Result<Self> {
         if !(g.is_finite() && g > 0.0) {
             return Err(Error::InvalidParameter {
@@ -249,7 +249,7 @@ impl KalkerCoefficients {
     }
 
     /// C33, or `Error::InvalidParameter` for g > 1 (a > b), where Kalker's C33 is not
-    /// available to this program (`docs/model/contact.md` §3).
+    /// available to this program (`docs/model/contact.md` §§3.1–3.2).
     pub fn c33_checked(&self) -> Result<f64> {
         self.c33.ok_or_else(|| Error::InvalidParameter {
             name: "ellipse ratio a/b (for C33)",
@@ -272,7 +272,7 @@ impl KalkerCoefficients {
     }
 }
 
-/// Kalker's dimensional linear coefficients (`docs/model/contact.md` §3; contact.md §3.1).
+/// Kalker's dimensional linear coefficients (`docs/model/contact.md` §3.1; contact.md §3.1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KalkerForces {
     /// f11 = G c² C11 (N).

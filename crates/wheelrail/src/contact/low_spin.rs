@@ -1,5 +1,5 @@
 //! Low-spin law: Kalker linear + Shen–Hedrick–Elkins saturation, secant/tangent
-//! linearisation (`docs/model/contact.md` §5; source `shared/model/contact.md` §§3.1,
+//! linearisation (`docs/model/contact.md` §§3.3–3.4; source `shared/model/contact.md` §§3.1,
 //! 3.3–3.4 and README item 6).
 //!
 //! - Linear forces on the wheel (contact.md §3.1): F_lin = (−f11 ξx, −f22 ξy − f23 ξs) with
@@ -138,8 +138,8 @@ fn positive(name: &'static str, v: f64) -> Result<f64> {
 
 impl LowSpinLaw {
     /// The law at a contact with Hertz solution `hertz` (its load is P0), Kalker coefficients
-    /// `kalker` (at `hertz.g`), shear modulus G (Pa), friction μ, speed V (m/s) and steady
-    /// creepages (`docs/model/contact.md` §5).
+    /// `kalker` (at `hertz.g`, checked), shear modulus G (Pa), friction μ, speed V (m/s) and
+    /// steady creepages (`docs/model/contact.md` §§3.3–3.4).
     pub fn new(
         hertz: Hertz,
         kalker: KalkerCoefficients,
@@ -154,6 +154,13 @@ impl LowSpinLaw {
         let xi_x = finite("creepage_longitudinal", creepages.longitudinal)?;
         let xi_y = finite("creepage_lateral", creepages.lateral)?;
         let xi_s = finite("spin creepage", creepages.spin_per_m)?;
+        if (kalker.g - hertz.g).abs() > 1e-9 * hertz.g {
+            return Err(Error::InvalidParameter {
+                name: "Kalker ellipse ratio",
+                value: kalker.g,
+                allowed: format!("equal to the Hertz g = {}", hertz.g),
+            });
+        }
         let coefficients = kalker.forces(g_mod, hertz.c_m);
         let f_lin = [
             -coefficients.f11_n * xi_x,
@@ -182,7 +189,17 @@ impl LowSpinLaw {
     }
 
     /// The single-point law of a model: conformal geometry (K, α, λ, R1, ρ), Hertz with
-    /// κ_H at P0, Kalker at (g, ν), creepages (ξx0, ξy0, sin γ/R1) (`docs/model/contact.md` §5).
+    /// κ_H at P0, Kalker at (g, ν), creepages (ξx0, ξy0, sin γ/R1) (`docs/model/contact.md` §§3.3–3.4).
+    ///
+    /// ```
+    /// use wheelrail::contact::low_spin::LowSpinLaw;
+    /// use wheelrail::params::{Linearisation, Model, Transient};
+    /// let law = LowSpinLaw::single_point(&Model::reference())?;
+    /// assert!((law.steady.qx0_n + 15.4e3).abs() < 0.1e3); // contact.md §3.3
+    /// let lin = law.linearise(1000.0, Linearisation::Secant, &Transient::Brush)?;
+    /// assert!(lin.s_matrix[0][0].im > 0.0); // the transient lag
+    /// # Ok::<(), wheelrail::Error>(())
+    /// ```
     pub fn single_point(model: &Model) -> Result<Self> {
         let op = &model.operating;
         let geo = ConformalGeometry::new(op, &model.wheel, model.rail.profile_radius_m)?;
@@ -275,7 +292,7 @@ impl LowSpinLaw {
 
     /// The linearised law at frequency `freq_hz` (Hz): rows Q_x, Q_y, M_z (M_z row zero),
     /// columns ξx, ξy, ξs; transient factors at κ = 2πf a/V; load term [p_x, p_y, 0]
-    /// (`docs/model/contact.md` §5).
+    /// (`docs/model/contact.md` §§3.3–3.4).
     pub fn linearise(
         &self,
         freq_hz: f64,

@@ -1,5 +1,5 @@
 //! Transient creep: brush-model factors R_A(κ), R_B(κ) and the first-order lag
-//! (`docs/model/contact.md` §4; source `shared/model/contact.md` §3.5).
+//! (`docs/model/contact.md` §3.5; source `shared/model/contact.md` §3.5).
 //!
 //! Harmonic creepage at wavenumber k = ω/V on the ellipse, brush model (Kalker's
 //! simplified theory), strip by strip with half-length ℓ(y) = a√(1 − y²/b²) and
@@ -15,8 +15,8 @@
 //!
 //! Evaluated with t = cos θ, which removes the square-root endpoint behaviour:
 //! R_A = (3/2)∫₀^{π/2} sin³θ R0(2iκ sin θ) dθ, R_B = 16/(3π) ∫₀^{π/2} sin⁴θ R1(2iκ sin θ) dθ,
-//! by composite 20-point Gauss–Legendre (one panel per 2 units of κ, at least 2), which
-//! is converged to ≈ 1e-14 (tested against a doubled rule). R0, R1 use their Taylor series for
+//! by composite 20-point Gauss–Legendre with 2 + ⌈|κ|/2⌉ panels, converged to ≈ 1e-13
+//! (tested against twice the panels up to κ = 30). R0, R1 use their Taylor series for
 //! |z| < 0.2 (cancellation). Low-frequency slopes: R_A ≈ 1 − iκ·3π/16,
 //! R_B ≈ 1 − iκ·128/(45π) (= 0.905).
 
@@ -24,6 +24,7 @@ use crate::error::{Error, Result};
 use crate::params::Transient;
 use num_complex::Complex64;
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 /// Gauss–Legendre points per panel.
 const GL_POINTS: usize = 20;
@@ -103,14 +104,20 @@ fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     (x, w)
 }
 
+/// The 20-point rule, computed once.
+fn rule() -> &'static (Vec<f64>, Vec<f64>) {
+    static RULE: OnceLock<(Vec<f64>, Vec<f64>)> = OnceLock::new();
+    RULE.get_or_init(|| gauss_legendre(GL_POINTS))
+}
+
 /// ∫₀^{π/2} f(θ) dθ by composite Gauss–Legendre with `panels` panels.
 fn integrate_quarter(panels: usize, f: impl Fn(f64) -> Complex64) -> Complex64 {
-    let (x, w) = gauss_legendre(GL_POINTS);
+    let (x, w) = rule();
     let h = 0.5 * PI / panels as f64;
     let mut sum = Complex64::new(0.0, 0.0);
     for p in 0..panels {
         let mid = (p as f64 + 0.5) * h;
-        for (xi, wi) in x.iter().zip(&w) {
+        for (xi, wi) in x.iter().zip(w) {
             sum += f(mid + 0.5 * h * xi) * (0.5 * h * wi);
         }
     }
@@ -175,7 +182,7 @@ pub fn reduced_frequency(freq_hz: f64, a_m: f64, speed_m_s: f64) -> Result<f64> 
 
 /// Transient factors (R_A, R_B) of the chosen model at reduced frequency κ (–):
 /// brush model, first-order lag (same factor for both), or (1, 1) for [`Transient::Off`]
-/// (`docs/model/contact.md` §4).
+/// (`docs/model/contact.md` §3.5).
 pub fn transient_factors(model: &Transient, kappa: f64) -> Result<(Complex64, Complex64)> {
     match *model {
         Transient::Brush => brush_factors(kappa),

@@ -1,5 +1,5 @@
 //! Two-point contact: per-point low-spin law with spin as longitudinal creepage offsets
-//! (`docs/model/contact.md` §6; source `shared/model/contact.md` §5 and README item 8).
+//! (`docs/model/contact.md` §5; source `shared/model/contact.md` §5 and README item 8).
 //!
 //! - Points A, B at y_i = y0 + AC, y0 + BC from the crown (y0 = ρ sin α; AC = −10 mm,
 //!   BC = +20 mm), normals on the rail profile circle α_i = asin(y_i/ρ) (for the coupling).
@@ -48,7 +48,7 @@ impl TwoPointPoint {
     }
 }
 
-/// The two-point contact of a model (`docs/model/contact.md` §6).
+/// The two-point contact of a model (`docs/model/contact.md` §5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TwoPointContact {
     /// Geometry of the nominal single-point contact C (y0, γ, ξs).
@@ -65,7 +65,7 @@ pub struct TwoPointContact {
 
 impl TwoPointContact {
     /// Builds both points from a model (material, wheel, rail ρ, operating point, κ_H,
-    /// two-point geometry) (`docs/model/contact.md` §6).
+    /// two-point geometry) (`docs/model/contact.md` §5).
     pub fn new(model: &Model) -> Result<Self> {
         let op = &model.operating;
         let rho = model.rail.profile_radius_m;
@@ -133,7 +133,7 @@ impl TwoPointContact {
     }
 
     /// Linearised laws of A and B at frequency `freq_hz` (Hz), each with its own
-    /// κ_i = 2πf a_i/V (`docs/model/contact.md` §6; [`LowSpinLaw::linearise`]).
+    /// κ_i = 2πf a_i/V (`docs/model/contact.md` §5; [`LowSpinLaw::linearise`]).
     pub fn linearise(
         &self,
         freq_hz: f64,

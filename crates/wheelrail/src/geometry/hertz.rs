@@ -1,4 +1,4 @@
-//! Hertz elliptical contact with compliance factor κ_H (`docs/model/contact.md` §2).
+//! Hertz elliptical contact with compliance factor κ_H (`docs/model/contact.md` §2.6).
 //!
 //! Gap h = A x² + B y² (x rolling, y lateral); semi-axes a (along x) and b (along y),
 //! g = a/b. With Carlson's integrals (source: `shared/model/contact.md` §2.6; Johnson,
@@ -94,9 +94,18 @@ pub fn ellipse_ratio(curvature_ratio: f64) -> Result<f64> {
 impl Hertz {
     /// Hertz solution for relative curvatures A (along x) and B (along y) (1/m), normal load
     /// P (N), contact modulus E* (Pa, 1/E* = Σ(1−ν²)/E) and compliance factor κ_H (–)
-    /// (`docs/model/contact.md` §2; algorithm of `shared/model/contact.md` §2.6).
+    /// (`docs/model/contact.md` §2.6; algorithm of `shared/model/contact.md` §2.6).
     ///
     /// A = B is solved in closed form (circle, a³ = 3PR/(4E*) with A = 1/(2R)).
+    ///
+    /// ```
+    /// use wheelrail::geometry::hertz::Hertz;
+    /// // K = 51 reference contact: A = 1/(2R1), B = 1/(2ρK), P0 = 50 kN, E* = 113.7 GPa.
+    /// let h = Hertz::solve(0.5 / 0.46, 0.5 / (0.23 * 51.0), 50e3, 113.7e9, 1.0)?;
+    /// assert!((h.b_m - 23.08e-3).abs() < 0.05e-3);
+    /// assert!((h.stiffness_n_per_m - 2.369e9).abs() < 0.005e9);
+    /// # Ok::<(), wheelrail::Error>(())
+    /// ```
     pub fn solve(
         a_curv: f64,
         b_curv: f64,

@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::params::{Operating, Wheel};
 
 /// Steady geometry of one closely conformal wheel–rail contact
-/// (`docs/model/contact.md` §1 "Geometry").
+/// (`docs/model/contact.md` §§2.1–2.5).
 ///
 /// Built by [`ConformalGeometry::new`]; every field is derived from
 /// (K, R1, λ, α, ρ) and stored so that callers need not repeat a formula.
@@ -58,7 +58,7 @@ fn positive(name: &'static str, v: f64) -> Result<f64> {
 
 impl ConformalGeometry {
     /// Builds the geometry from the operating point (K, α), the wheel (R1, λ) and the rail
-    /// profile radius ρ (m) (`docs/model/contact.md` §1; source contact.md §§2.1, 2.3–2.6).
+    /// profile radius ρ (m) (`docs/model/contact.md` §§2.1–2.5; source contact.md §§2.1, 2.3–2.6).
     ///
     /// Errors: K ≤ 1, non-positive radii, |α| or |γ| ≥ π/2.
     pub fn new(op: &Operating, wheel: &Wheel, rail_profile_radius_m: f64) -> Result<Self> {

@@ -15,7 +15,7 @@
 //!
 //! Complete elliptic integrals (parameter m = k²): K(m) = R_F(0, 1−m, 1),
 //! E(m) = R_F(0, 1−m, 1) − (m/3) R_D(0, 1−m, 1) (DLMF 19.25.1).
-//! Used by the Hertz solution (`docs/model/contact.md` §2).
+//! Used by the Hertz solution (`docs/model/contact.md` §2.6).
 
 use crate::error::{Error, Result};
 
