@@ -410,6 +410,17 @@ fn single_point_rejects_bad_input() {
     assert!(law
         .linearise(-1.0, Linearisation::Secant, &Transient::Brush)
         .is_err());
+    // Kalker coefficients for another ellipse are refused.
+    let other = wheelrail::contact::kalker::KalkerCoefficients::new(0.5, 0.3).unwrap();
+    assert!(LowSpinLaw::new(
+        law.hertz,
+        other,
+        law.shear_modulus_pa,
+        law.friction,
+        law.speed_m_s,
+        law.creepages
+    )
+    .is_err());
 }
 
 // ---------------------------------------------------------------- two-point (§5)
