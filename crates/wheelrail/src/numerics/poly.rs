@@ -12,6 +12,13 @@
 use crate::error::{Error, Result};
 use num_complex::Complex64;
 
+/// |re| + |im|: a modulus within a factor √2 of |z|, cheap and free of overflow; used for
+/// every convergence test here (the true modulus costs a `hypot`).
+#[inline]
+pub fn abs1(z: Complex64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
+
 /// Value of the polynomial `c` (ascending coefficients) at `z` (Horner).
 pub fn eval(c: &[Complex64], z: Complex64) -> Complex64 {
     let mut p = Complex64::new(0.0, 0.0);
@@ -159,10 +166,7 @@ pub fn aberth_roots(
     }
     let roots = &mut roots[zeros..zeros + m];
     let radius = (c[0].norm() / lead.norm()).powf(1.0 / m as f64);
-    for (j, r) in roots.iter_mut().enumerate() {
-        let ang = 2.0 * std::f64::consts::PI * j as f64 / m as f64 + 0.4;
-        *r = Complex64::from_polar(radius, ang);
-    }
+    initial_guesses(c, roots);
     let tol = opts.relative_tolerance;
     let tiny = f64::MIN_POSITIVE.sqrt();
     let rounding = 8.0 * m as f64 * f64::EPSILON;
@@ -176,7 +180,7 @@ pub fn aberth_roots(
             let z = roots[j];
             let (p, dp) = eval_with_derivative(c, z);
             // Backward-error stop: |p(z)| at the rounding level of Horner's rule.
-            if p.norm() <= rounding * eval_abs(c, z.norm()) {
+            if abs1(p) <= rounding * eval_abs(c, abs1(z)) {
                 converged[j] = true;
                 continue;
             }
@@ -184,18 +188,21 @@ pub fn aberth_roots(
             let mut s = Complex64::new(0.0, 0.0);
             for (k, &zk) in roots.iter().enumerate() {
                 if k != j {
-                    s += (z - zk).inv();
+                    // 1/(z − z_k) with one real division.
+                    let d = z - zk;
+                    let r = 1.0 / (d.re * d.re + d.im * d.im);
+                    s += Complex64::new(d.re * r, -d.im * r);
                 }
             }
             let denom = Complex64::new(1.0, 0.0) - w * s;
-            let dz = if denom.is_finite() && denom.norm() > 0.0 && w.is_finite() {
+            let dz = if denom.is_finite() && abs1(denom) > 0.0 && w.is_finite() {
                 w / denom
             } else {
                 // Derivative vanished: nudge deterministically.
                 Complex64::new(radius * 1e-3, radius * 1e-3)
             };
             roots[j] = z - dz;
-            if dz.norm() <= tol * z.norm().max(tiny) {
+            if abs1(dz) <= tol * abs1(z).max(tiny) {
                 converged[j] = true;
             } else {
                 all = false;
@@ -204,7 +211,7 @@ pub fn aberth_roots(
         if all {
             for r in roots.iter_mut() {
                 let (p, dp) = eval_with_derivative(c, *r);
-                if dp.norm() > 0.0 {
+                if abs1(dp) > 0.0 {
                     let step = p / dp;
                     if step.is_finite() {
                         *r -= step;
@@ -223,9 +230,68 @@ pub fn aberth_roots(
     })
 }
 
-/// Σ |c_i| rⁱ: the scale of the rounding error of Horner's rule at |z| = r.
+/// Deterministic Aberth starting points (Bini 1996, Numer. Algorithms 13, §5): the upper
+/// convex hull of (i, log|c_i|) splits the degree into groups; a hull edge from i to j
+/// contributes j − i points on the circle of radius (|c_i|/|c_j|)^{1/(j−i)}, at angles
+/// 2πl/(j−i) + 2πi/n + 0.4. For degree > 32 a single circle of radius (|c0|/|cn|)^{1/n}.
+fn initial_guesses(c: &[Complex64], roots: &mut [Complex64]) {
+    let n = c.len() - 1;
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let mut logs = [f64::NEG_INFINITY; 33];
+    if n <= 32 {
+        for (l, ci) in logs.iter_mut().zip(c.iter()) {
+            let a = ci.norm();
+            if a > 0.0 {
+                *l = a.ln();
+            }
+        }
+    }
+    let logc = |i: usize| logs[i];
+    let mut hull = [0usize; 33];
+    let mut h = 0;
+    if n <= 32 {
+        for i in 0..=n {
+            if logc(i) == f64::NEG_INFINITY {
+                continue;
+            }
+            // Pop while the last two hull points and i make a non-right turn (upper hull).
+            while h >= 2 {
+                let (a, b) = (hull[h - 2], hull[h - 1]);
+                let cross =
+                    (b - a) as f64 * (logc(i) - logc(a)) - (i - a) as f64 * (logc(b) - logc(a));
+                if cross >= 0.0 {
+                    h -= 1;
+                } else {
+                    break;
+                }
+            }
+            hull[h] = i;
+            h += 1;
+        }
+    }
+    if n > 32 || h < 2 || hull[0] != 0 || hull[h - 1] != n {
+        let radius = (c[0].norm() / c[n].norm()).powf(1.0 / n as f64);
+        for (j, r) in roots.iter_mut().enumerate().take(n) {
+            *r = Complex64::from_polar(radius, two_pi * j as f64 / n as f64 + 0.4);
+        }
+        return;
+    }
+    let mut idx = 0;
+    for e in 1..h {
+        let (a, b) = (hull[e - 1], hull[e]);
+        let m = b - a;
+        let radius = ((logc(a) - logc(b)) / m as f64).exp();
+        for l in 0..m {
+            let ang = two_pi * l as f64 / m as f64 + two_pi * a as f64 / n as f64 + 0.4;
+            roots[idx] = Complex64::from_polar(radius, ang);
+            idx += 1;
+        }
+    }
+}
+
+/// Σ |c_i|₁ rⁱ: the scale of the rounding error of Horner's rule at |z|₁ = r.
 fn eval_abs(c: &[Complex64], r: f64) -> f64 {
-    c.iter().rev().fold(0.0, |acc, ci| acc * r + ci.norm())
+    c.iter().rev().fold(0.0, |acc, ci| acc * r + abs1(*ci))
 }
 
 /// Convergence flags for up to 16 roots without heap allocation in the common case.

@@ -12,7 +12,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use crate::error::{Error, Result};
-use crate::numerics::poly::{aberth_roots, eval_with_derivative, AberthOptions};
+use crate::numerics::poly::{aberth_roots, abs1, eval_with_derivative, AberthOptions};
 use crate::params::{pad_stiffness_n_per_m2, Material, PadKind, Rail, Support, WebCalibration};
 use crate::track::vertical::{angular_frequency, decaying_root};
 use num_complex::Complex64;
@@ -593,7 +593,11 @@ impl LateralWaves {
         let ax = x_m.abs();
         let mut g = [[ZERO; 4]; 4];
         for (k, r) in self.wavenumbers_per_m.iter().zip(self.residues.iter()) {
-            let ph = (C::new(0.0, -1.0) * k * ax).exp();
+            let ph = if ax == 0.0 {
+                C::new(1.0, 0.0)
+            } else {
+                (C::new(0.0, -1.0) * k * ax).exp()
+            };
             for i in 0..4 {
                 for j in 0..4 {
                     g[i][j] += r[i][j] * ph;
@@ -702,33 +706,51 @@ impl LateralTrack {
     /// Errors: [`Error::InvalidParameter`] for a bad frequency, [`Error::NoConvergence`]
     /// if the roots are not found, [`Error::Singular`] at a multiple root.
     pub fn waves(&self, freq_hz: f64) -> Result<LateralWaves> {
+        let mut ks = [ZERO; 6];
+        let mut res = [[[ZERO; 4]; 4]; 6];
+        self.for_each_wave(freq_hz, |n, k, adj, f| {
+            ks[n] = k;
+            for i in 0..4 {
+                for j in 0..4 {
+                    res[n][i][j] = adj[i][j] * f;
+                }
+            }
+        })?;
+        Ok(LateralWaves {
+            wavenumbers_per_m: ks,
+            residues: res,
+        })
+    }
+
+    /// Visit the six admissible waves: `visit(n, k_n, adj Z(k_n), −i/(d det Z/dk)(k_n))`,
+    /// so that the residue matrix is adj·factor (`docs/model/track.md` §3.4, route B).
+    fn for_each_wave(&self, freq_hz: f64, mut visit: impl FnMut(usize, C, &Mat4, C)) -> Result<()> {
         let omega = angular_frequency(freq_hz)?;
         let zp = self.z_poly(omega);
         let det = poly_det(&zp);
         let mut lam = [ZERO; 6];
         aberth_roots(&det[..7], &mut lam, AberthOptions::default())?;
-        let mut ks = [ZERO; 6];
-        let mut res = [[[ZERO; 4]; 4]; 6];
-        for n in 0..6 {
-            let l0 = lam[n];
+        for (n, &l0) in lam.iter().enumerate() {
             let mut l = l0;
             // Newton polishing on det Z(λ) evaluated from the matrix (Jacobi's formula:
-            // d det/dλ = tr(adj Z · dZ/dλ)); the last adjugate gives the residue. A step
-            // that would move the root by more than 1e-6 relative is refused (it would be
-            // heading for a neighbouring root; the Aberth value is then kept).
+            // d det/dλ = tr(adj Z · dZ/dλ)). The adjugate at the accepted λ gives the
+            // residue; when the Newton correction is already below 1e-10 relative the
+            // residue's error is of that order and the root is kept as is (the usual case:
+            // one adjugate per root). A step that would move the root by more than 1e-6
+            // relative is refused (it would be heading for a neighbouring root).
             let (z, dz) = eval_z(&zp, l);
             let (mut d, mut adj) = det_adjugate(&z);
             let mut dd = trace_product(&adj, &dz);
-            for _ in 0..2 {
+            for _ in 0..3 {
                 if dd == ZERO || !dd.is_finite() {
                     break;
                 }
                 let step = d / dd;
-                if !step.is_finite() || step.norm() <= 1e-15 * l.norm() {
+                if !step.is_finite() || abs1(step) <= 1e-10 * abs1(l) {
                     break;
                 }
                 let cand = l - step;
-                if (cand - l0).norm() > 1e-6 * l0.norm() {
+                if abs1(cand - l0) > 1e-6 * abs1(l0) {
                     break;
                 }
                 l = cand;
@@ -749,29 +771,37 @@ impl LateralTrack {
             let k = decaying_root(l);
             // Residue of Z⁻¹ at k: adj/(d det/dk), d det/dk = 2k d det/dλ; times −i.
             let f = C::new(0.0, -1.0) / (2.0 * k * dd);
-            ks[n] = k;
-            for i in 0..4 {
-                for j in 0..4 {
-                    res[n][i][j] = adj[i][j] * f;
-                }
-            }
+            visit(n, k, &adj, f);
         }
-        Ok(LateralWaves {
-            wavenumbers_per_m: ks,
-            residues: res,
-        })
+        Ok(())
     }
 
     /// Point receptance matrix G(ω) = q(0)/Q (4×4, DOFs [u_h, φ_h, u_f, φ_f];
     /// `docs/model/track.md` §3.4).
     pub fn point_receptance_matrix(&self, freq_hz: f64) -> Result<Mat4> {
-        Ok(self.waves(freq_hz)?.transfer_matrix(0.0))
+        let mut g = [[ZERO; 4]; 4];
+        self.for_each_wave(freq_hz, |_, _, adj, f| {
+            for i in 0..4 {
+                for j in 0..4 {
+                    g[i][j] += adj[i][j] * f;
+                }
+            }
+        })?;
+        Ok(g)
     }
 
     /// Railhead receptances H22, H24, H42, H44 at R (`docs/model/track.md` §3.5):
     /// c_R = [1, a, 0, 0], e₂ = [0, 1, 0, 0].
     pub fn railhead_receptance(&self, freq_hz: f64) -> Result<LateralReceptance> {
-        let g = self.point_receptance_matrix(freq_hz)?;
+        // Only the (u_h, φ_h) block of G is needed at R.
+        let mut g = [[ZERO; 4]; 4];
+        self.for_each_wave(freq_hz, |_, _, adj, f| {
+            for i in 0..2 {
+                for j in 0..2 {
+                    g[i][j] += adj[i][j] * f;
+                }
+            }
+        })?;
         Ok(railhead_from_matrix(&g, self.section.head_lever_m))
     }
 }

@@ -224,7 +224,27 @@ impl VerticalProperties {
 /// The square root of k² with Im k < 0, or Re k ≥ 0 when k² is real and positive
 /// (outgoing wave; `docs/model/track.md` §2.2 root rule).
 pub fn decaying_root(k2: Complex64) -> Complex64 {
-    let k = k2.sqrt();
+    // Principal square root without the polar round trip: with r = |k²|,
+    // √k² = (√((r + x)/2), sgn(y)·√((r − x)/2)), the smaller part from y/(2·larger part)
+    // to avoid cancellation.
+    let (x, y) = (k2.re, k2.im);
+    // |k²| without hypot where the square cannot overflow or underflow.
+    let m1 = x.abs() + y.abs();
+    let r = if m1 > 1e-150 && m1 < 1e150 {
+        (x * x + y * y).sqrt()
+    } else {
+        k2.norm()
+    };
+    let k = if r == 0.0 {
+        Complex64::new(0.0, 0.0)
+    } else if x >= 0.0 {
+        let a = (0.5 * (r + x)).sqrt();
+        Complex64::new(a, y / (2.0 * a))
+    } else {
+        let b = (0.5 * (r - x)).sqrt().copysign(y);
+        Complex64::new(y / (2.0 * b), b)
+    };
+    // Now Re k ≥ 0; choose the branch with Im k < 0 (Im k = 0 keeps Re k ≥ 0: outgoing).
     if k.im > 0.0 {
         -k
     } else {
