@@ -454,3 +454,102 @@ fn receptance_peaks_of_track_md_3_6() {
         }
     }
 }
+
+#[test]
+fn undamped_limit_radiates_and_is_continuous() {
+    // With no material or pad damping the only loss is radiation along the rail: the
+    // outgoing-wave rule must still give Im H ≤ 0, and the tiny-damping answer must tend to
+    // the undamped one.
+    let mut m = Model::reference();
+    m.rail.loss_factor = 0.0;
+    m.support.pad_loss_factor = 0.0;
+    m.support.ballast_loss_factor = 0.0;
+    let t0 = Track::new(&m).unwrap();
+    m.rail.loss_factor = 1e-7;
+    m.support.pad_loss_factor = 1e-7;
+    m.support.ballast_loss_factor = 1e-7;
+    let t1 = Track::new(&m).unwrap();
+    for f in [70.0, 200.0, 700.0, 1000.0, 1700.0, 2500.0] {
+        let (a, b) = (t0.at(f).unwrap(), t1.at(f).unwrap());
+        for (x, y, name) in [
+            (a.h22, b.h22, "H22"),
+            (a.h44, b.h44, "H44"),
+            (a.h33, b.h33, "H33"),
+        ] {
+            assert!(x.im <= 1e-12 * x.norm(), "{f} Hz {name}: undamped Im {x}");
+            assert!(
+                rel(x, y) < 1e-4,
+                "{f} Hz {name}: undamped {x} vs η = 1e-7 {y}"
+            );
+        }
+    }
+}
+
+#[test]
+fn wide_frequency_range_is_well_posed() {
+    let t = Track::new(&Model::reference()).unwrap();
+    for f in [0.01, 0.5, 5.0, 4000.0, 8000.0] {
+        let r = t.at(f).unwrap();
+        for x in [r.h22, r.h33, r.h44, r.h24] {
+            assert!(x.is_finite(), "{f} Hz: {r:?}");
+        }
+        assert!(
+            r.h22.im < 0.0 && r.h33.im < 0.0 && r.h44.im < 0.0,
+            "{f} Hz: {r:?}"
+        );
+    }
+}
+
+#[test]
+fn contact_matrix_is_the_kinematic_transform_of_the_reference_matrix() {
+    // (w2C, w3C, φ) = A (w2, w3, φ) with w3C = w3 + y φ; (T, N, M) = B (T, N_C, M_extra) with
+    // M = M_extra + y N_C. Hence H_C = A H_R B (track.md §4.2).
+    let t = Track::new(&Model::reference()).unwrap();
+    let r = t.at(1000.0).unwrap();
+    let hr = r.reference_matrix();
+    let y = 4.83e-3;
+    let a = [[1.0, 0.0, 0.0], [0.0, 1.0, y], [0.0, 0.0, 1.0]];
+    let b = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, y, 1.0]];
+    let hc = r.at_offset(y);
+    for i in 0..3 {
+        for j in 0..3 {
+            let mut s = c(0.0, 0.0);
+            for p in 0..3 {
+                for q in 0..3 {
+                    s += a[i][p] * hr[p][q] * b[q][j];
+                }
+            }
+            assert!(
+                (s - hc[i][j]).norm() <= 1e-14 * r.h44.norm() * (1.0 + y),
+                "({i},{j})"
+            );
+            assert!((hc[i][j] - hc[j][i]).norm() <= 1e-20, "H_C not symmetric");
+        }
+    }
+    assert_eq!(r.at_offset(0.0), hr);
+    assert!(hr[0][1] == c(0.0, 0.0) && hr[1][2] == c(0.0, 0.0));
+    // y² H44 is ≈ 2 % of H33 at 1 kHz for the reference offset (track.md §4.2).
+    let ratio = (y * y * r.h44).norm() / r.h33.norm();
+    assert!(ratio > 0.01 && ratio < 0.04, "{ratio}");
+}
+
+#[test]
+fn lateral_transfer_receptance() {
+    let t = Track::new(&Model::reference()).unwrap();
+    let p = t.lateral_receptance(800.0).unwrap();
+    let x0 = t.lateral_transfer(800.0, 0.0).unwrap();
+    assert!(rel(x0.h22, p.h22) < 1e-14 && rel(x0.h44, p.h44) < 1e-14);
+    let a = t.lateral_transfer(800.0, 2.0).unwrap();
+    let b = t.lateral_transfer(800.0, -2.0).unwrap();
+    assert!(rel(a.h22, b.h22) < 1e-14);
+    assert!(t.lateral_transfer(800.0, f64::NAN).is_err());
+    // 100 Hz is below the second cut-on: the roll response is evanescent-dominated.
+    let near = t.lateral_transfer(100.0, 0.0).unwrap();
+    let far = t.lateral_transfer(100.0, 10.0).unwrap();
+    assert!(
+        far.h44.norm() < 0.5 * near.h44.norm(),
+        "{} vs {}",
+        far.h44.norm(),
+        near.h44.norm()
+    );
+}

@@ -113,7 +113,7 @@ impl Default for AberthOptions {
 }
 
 /// All roots of the polynomial `c` (ascending coefficients, degree n = c.len() − 1 ≥ 1,
-/// c[n] ≠ 0), written into `roots[..n]`, by the Aberth–Ehrlich iteration
+/// `c[n]` ≠ 0), written into `roots[..n]`, by the Aberth–Ehrlich iteration
 ///
 /// z_j ← z_j − w_j / (1 − w_j Σ_{m≠j} 1/(z_j − z_m)),  w_j = p(z_j)/p′(z_j),
 ///

@@ -280,8 +280,7 @@ fn check_support(support: &Support) -> Result<()> {
     Ok(())
 }
 
-/// The support on which c_w is calibrated (`docs/model/track.md` §3.7; project decision in
-/// `docs/model/track.md` §3.7 of this repository): the deck's support with the pad
+/// The support on which c_w is calibrated (`docs/model/track.md` §3.7): the deck's support with the pad
 /// stiffnesses replaced by Part 2 Table 1's soft pads (k_z1 = 50 MN/m², k_y = 9 MN/m²).
 /// Pad width and roll law stay as in the deck. c_w is a property of the rail section,
 /// so a hard-pad deck keeps the soft-pad calibration (its cut-on then sits at ≈1688 Hz).

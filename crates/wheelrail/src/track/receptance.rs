@@ -137,13 +137,14 @@ impl Track {
     }
 
     /// Undamped lateral/torsional k = 0 cut-on frequencies (Hz) with the deck's support and
-    /// c_w, ascending (§3.4, §3.6): rail sway, rail roll, web bending, and a fourth mode.
+    /// c_w, ascending (`docs/model/track.md` §3.6, §3.8): rail sway, rail roll, web bending,
+    /// and a fourth mode.
     pub fn lateral_cut_on_frequencies_hz(&self) -> [f64; 4] {
         self.lateral.cut_on_frequencies_hz()
     }
 
     /// Undamped vertical k = 0 frequencies (Hz): rail and sleeper masses on pad and ballast
-    /// (§1.4).
+    /// (`docs/model/track.md` §2.4).
     pub fn vertical_cut_on_frequencies_hz(&self) -> [f64; 2] {
         vertical_cut_on_frequencies_hz(&self.vertical)
     }

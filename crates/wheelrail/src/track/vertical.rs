@@ -221,8 +221,14 @@ impl VerticalProperties {
     }
 }
 
-/// The square root of k² with Im k < 0, or Re k ≥ 0 when k² is real and positive
-/// (outgoing wave; `docs/model/track.md` §2.2 root rule).
+/// Relative size of Im k below which a wave counts as undamped-propagating (–): round-off
+/// in the roots of an undamped system leaves |Im k| ~ 1e-16 |k| of either sign, while the
+/// smallest damping the model admits meaningfully (η ≥ 1e-6) gives |Im k| ≳ 1e-7 |k|.
+pub const REAL_ROOT_TOLERANCE: f64 = 1e-11;
+
+/// The square root of k² with Im k < 0, or Re k > 0 when k is real to within
+/// [`REAL_ROOT_TOLERANCE`] (undamped propagating wave: outgoing; `docs/model/track.md`
+/// §2.2 root rule).
 pub fn decaying_root(k2: Complex64) -> Complex64 {
     // Principal square root without the polar round trip: with r = |k²|,
     // √k² = (√((r + x)/2), sgn(y)·√((r − x)/2)), the smaller part from y/(2·larger part)
@@ -244,8 +250,11 @@ pub fn decaying_root(k2: Complex64) -> Complex64 {
         let b = (0.5 * (r - x)).sqrt().copysign(y);
         Complex64::new(y / (2.0 * b), b)
     };
-    // Now Re k ≥ 0; choose the branch with Im k < 0 (Im k = 0 keeps Re k ≥ 0: outgoing).
-    if k.im > 0.0 {
+    // Now Re k ≥ 0. A real wavenumber (to round-off) is propagating: keep Re k > 0 and
+    // drop the round-off imaginary part's sign. Otherwise take the branch with Im k < 0.
+    if k.im.abs() <= REAL_ROOT_TOLERANCE * k.re {
+        Complex64::new(k.re, -k.im.abs())
+    } else if k.im > 0.0 {
         -k
     } else {
         k
@@ -280,7 +289,7 @@ impl VerticalWaves {
 }
 
 /// Undamped k = 0 ("cut-on") frequencies of the vertical track (Hz), ascending
-/// (`docs/model/track.md` §1.4): the rail mass m_r and sleeper mass m_s on pad k_z1 and
+/// (`docs/model/track.md` §2.4): the rail mass m_r and sleeper mass m_s on pad k_z1 and
 /// ballast k_z2 as a two-mass chain, det([[k_z1 − m_r ω², −k_z1], [−k_z1, k_z1 + k_z2 − m_s ω²]]) = 0.
 /// With m_s = 0 there is one frequency, √(s₀/m_r)/2π, returned twice.
 pub fn vertical_cut_on_frequencies_hz(props: &VerticalProperties) -> [f64; 2] {
