@@ -553,3 +553,43 @@ fn lateral_transfer_receptance() {
         near.h44.norm()
     );
 }
+
+#[test]
+fn robust_over_a_wide_parameter_range() {
+    // Pads ×0.1…×10, no or heavy damping, no or heavy sleeper, soft or stiff web, both roll
+    // laws, 1 Hz – 6 kHz: the root finder never fails, responses stay passive (undamped
+    // cases to round-off) and reciprocal.
+    use wheelrail::params::PadRotationLaw;
+    for kp in [0.1, 10.0] {
+        for eta in [0.0, 0.3] {
+            for ms in [0.0, 300.0] {
+                for cw in [0.3, 3.0] {
+                    for law in [PadRotationLaw::Uniform, PadRotationLaw::EdgeSprings] {
+                        let mut m = Model::reference();
+                        m.support.pad_vertical_stiffness_n_per_m2 *= kp;
+                        m.support.pad_lateral_stiffness_n_per_m2 *= kp;
+                        m.rail.loss_factor = eta;
+                        m.support.pad_loss_factor = eta;
+                        m.support.sleeper_mass_kg_per_m = ms;
+                        m.support.pad_rotation_law = law;
+                        m.rail.web_calibration = WebCalibration::Factor(cw);
+                        let t = Track::new(&m).unwrap();
+                        let tol = if eta == 0.0 { 1e-8 } else { 1e-12 };
+                        let mut f = 1.0;
+                        while f < 6000.0 {
+                            let r = t.lateral_receptance(f).unwrap();
+                            let h = t.at(f).unwrap();
+                            let case =
+                                format!("kp×{kp} η={eta} m_s={ms} c_w={cw} {law:?} {f:.1} Hz");
+                            assert!(rel(r.h24, r.h42) < 1e-8, "{case}: H24 ≠ H42");
+                            for x in [h.h22, h.h33, h.h44] {
+                                assert!(x.is_finite() && x.im <= tol * x.norm(), "{case}: {h:?}");
+                            }
+                            f *= 1.05;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
