@@ -46,6 +46,12 @@ enum Command {
     Receptance(commands::receptance::ReceptanceCmd),
     /// Steady creep forces and the linearised contact law at one frequency.
     Creep(commands::creep::CreepCmd),
+    /// Forced response of the closed loop to the railhead ripple (Delta, psi).
+    Response(commands::response::ResponseCmd),
+    /// Two-point wear matrix: eigenvalues and eigenvector ratios over frequency.
+    WearModes(commands::wear_modes::WearModesCmd),
+    /// Stability of the closed loop (argument principle on det A), optionally over a sweep.
+    Stability(commands::stability::StabilityCmd),
 }
 
 /// An error of a command: a deck error (exit 2) or a failure (exit 1).
@@ -84,6 +90,9 @@ fn main() -> ExitCode {
         Command::Contact(c) => c.run(&cli.deck),
         Command::Receptance(c) => c.run(&cli.deck),
         Command::Creep(c) => c.run(&cli.deck),
+        Command::Response(c) => c.run(&cli.deck),
+        Command::WearModes(c) => c.run(&cli.deck),
+        Command::Stability(c) => c.run(&cli.deck),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -9,7 +9,11 @@ fn contact_json(args: &[&str]) -> serde_json::Value {
         .args(["contact", "--json"])
         .output()
         .expect("run wheelrail");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).expect("JSON")
 }
 
@@ -22,8 +26,19 @@ fn close(v: &serde_json::Value, key: &str, want: f64, rel: f64) {
 fn reference_state_has_the_issue_keys_and_values() {
     let v = contact_json(&[]);
     for k in [
-        "a_m", "b_m", "g", "c_m", "p0_pa", "delta0_m", "hertz_stiffness_n_per_m", "spin_per_m",
-        "spin_normalised", "c11", "c22", "c23", "c33",
+        "a_m",
+        "b_m",
+        "g",
+        "c_m",
+        "p0_pa",
+        "delta0_m",
+        "hertz_stiffness_n_per_m",
+        "spin_per_m",
+        "spin_normalised",
+        "c11",
+        "c22",
+        "c23",
+        "c33",
     ] {
         assert!(v[k].is_number(), "key {k}");
     }

@@ -108,7 +108,11 @@ impl std::fmt::Display for DeckError {
 impl std::error::Error for DeckError {}
 
 /// A named preset: (name, description, settings as (key, TOML value) pairs).
-pub type Preset = (&'static str, &'static str, &'static [(&'static str, &'static str)]);
+pub type Preset = (
+    &'static str,
+    &'static str,
+    &'static [(&'static str, &'static str)],
+);
 
 /// Named presets.
 pub const PRESETS: &[Preset] = &[(

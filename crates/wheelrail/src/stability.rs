@@ -12,7 +12,11 @@
 
 use num_complex::Complex64;
 
+use crate::contact::LinearisedLaw;
+use crate::coupling::case::{SinglePointCase, TwoPointCase};
+use crate::numerics::linalg::Lu;
 use crate::params::{Model, WebCalibration};
+use crate::track::receptance::{RailReceptance, Track};
 use crate::{Error, Result};
 
 /// Reference frequencies at which the viscous dampers equal the hysteretic loss factors.
@@ -80,7 +84,8 @@ pub fn argument_principle(
     let mut fs: Vec<f64> = (0..=n0)
         .map(|i| f_min_hz * (f_max_hz / f_min_hz).powf(i as f64 / n0 as f64))
         .collect();
-    let mut vals: Vec<(Complex64, Complex64)> = fs.iter().map(|f| eval(*f)).collect::<Result<_>>()?;
+    let mut vals: Vec<(Complex64, Complex64)> =
+        fs.iter().map(|f| eval(*f)).collect::<Result<_>>()?;
     let mut evaluations = vals.len();
     let step = |a: Complex64, b: Complex64| (b / a).arg();
     // adaptive refinement
@@ -88,7 +93,9 @@ pub fn argument_principle(
     while i + 1 < fs.len() {
         let (d0, r0) = vals[i];
         let (d1, r1) = vals[i + 1];
-        if (step(d0, d1).abs() > 0.2 || step(r0, r1).abs() > 0.2) && fs[i + 1] - fs[i] > 1e-6 * fs[i] {
+        if (step(d0, d1).abs() > 0.2 || step(r0, r1).abs() > 0.2)
+            && fs[i + 1] - fs[i] > 1e-6 * fs[i]
+        {
             let fm = (fs[i] * fs[i + 1]).sqrt();
             let vm = eval(fm)?;
             evaluations += 1;
@@ -145,6 +152,64 @@ pub fn argument_principle(
         margin_freq_hz: mf,
         max_freq_hz: f_max_hz,
         evaluations,
+    })
+}
+
+fn det<const N: usize>(a: [[Complex64; N]; N]) -> Complex64 {
+    Lu::new(a)
+        .map(|lu| lu.determinant())
+        .unwrap_or(Complex64::new(0.0, 0.0))
+}
+
+/// The causal rail receptance at `freq_hz` (hysteretic damping replaced per [`causal_model`]).
+pub fn causal_receptance(
+    model: &Model,
+    freq_hz: f64,
+    refs: &CausalReference,
+    web_factor: f64,
+) -> Result<RailReceptance> {
+    Track::new(&causal_model(model, freq_hz, refs, web_factor))?.at(freq_hz)
+}
+
+/// Default frequency range of the count (Hz): 0.5 Hz to 20 kHz.
+pub const DEFAULT_RANGE_HZ: (f64, f64) = (0.5, 20_000.0);
+
+/// Stability of a single-point case (low or high spin).
+pub fn single_point(
+    case: &SinglePointCase,
+    refs: &CausalReference,
+    f_max_hz: f64,
+) -> Result<StabilityReport> {
+    let web = Track::new(&case.model)?.web_factor();
+    argument_principle(DEFAULT_RANGE_HZ.0, f_max_hz, |f| {
+        let rail = causal_receptance(&case.model, f, refs, web)?;
+        let h = rail.reference_matrix();
+        let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * f);
+        let law = case.law(f)?;
+        Ok((
+            det(case.system.system(s, &h, &law)),
+            det(case.system.system(s, &h, &LinearisedLaw::zero())),
+        ))
+    })
+}
+
+/// Stability of a two-point case.
+pub fn two_point(
+    case: &TwoPointCase,
+    refs: &CausalReference,
+    f_max_hz: f64,
+) -> Result<StabilityReport> {
+    let web = Track::new(&case.model)?.web_factor();
+    argument_principle(DEFAULT_RANGE_HZ.0, f_max_hz, |f| {
+        let rail = causal_receptance(&case.model, f, refs, web)?;
+        let h = rail.reference_matrix();
+        let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * f);
+        let laws = case.laws(f)?;
+        let zero = [LinearisedLaw::zero(); 2];
+        Ok((
+            det(case.system.system(s, &h, &laws)),
+            det(case.system.system(s, &h, &zero)),
+        ))
     })
 }
 

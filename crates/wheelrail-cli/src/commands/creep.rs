@@ -103,7 +103,10 @@ impl CreepCmd {
                         o.insert("y_m".into(), json!(p.y_m));
                         o.insert("xi_x0".into(), json!(p.law.creepages.longitudinal));
                         o.insert("xi_y0".into(), json!(p.law.creepages.lateral));
-                        o.insert("hertz_stiffness_n_per_m".into(), json!(p.law.hertz.stiffness_n_per_m));
+                        o.insert(
+                            "hertz_stiffness_n_per_m".into(),
+                            json!(p.law.hertz.stiffness_n_per_m),
+                        );
                     }
                 }
                 let total_w0 = pts[0].law.steady.w0_w + pts[1].law.steady.w0_w;

@@ -4,6 +4,9 @@ pub mod contact;
 pub mod creep;
 pub mod deck;
 pub mod receptance;
+pub mod response;
+pub mod stability;
+pub mod wear_modes;
 
 use wheelrail::params::{FrequencyGrid, Spacing};
 use wheelrail_io::Deck;

@@ -91,7 +91,11 @@ impl ReceptanceCmd {
             println!(
                 "# web stiffness factor c_w = {:.4}; lateral/torsional cut-ons (Hz): {}",
                 track.web_factor(),
-                cut_lat.iter().map(|f| format!("{f:.1}")).collect::<Vec<_>>().join(", ")
+                cut_lat
+                    .iter()
+                    .map(|f| format!("{f:.1}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             );
             println!(
                 "{:>12} {:>14} {:>14} {:>16} {:>16}",

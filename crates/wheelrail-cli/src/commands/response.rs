@@ -196,7 +196,11 @@ impl ResponseCmd {
         let comb = set.combined();
         if let Some(path) = &self.csv {
             let mut out = String::from("frequency_hz,input,quantity,re,im,magnitude,phase_deg\n");
-            for (name, s) in [("combined", &comb), ("displacement", &set.displacement), ("rotation", &set.rotation)] {
+            for (name, s) in [
+                ("combined", &comb),
+                ("displacement", &set.displacement),
+                ("rotation", &set.rotation),
+            ] {
                 for (q, v) in s {
                     for (f, z) in set.freqs.iter().zip(v.iter()) {
                         out.push_str(&format!(
@@ -232,7 +236,10 @@ impl ResponseCmd {
                 ContactModel::TwoPoint => &["pa_n", "pb_n", "qxa_n", "qxb_n", "phi_rad", "w_w"],
                 _ => &["p_n", "qx_n", "qy_n", "r_theta_m", "phi_rad", "w_w"],
             };
-            println!("# {} model; magnitudes of the combined response (Delta + psi); W' verdict", which.name());
+            println!(
+                "# {} model; magnitudes of the combined response (Delta + psi); W' verdict",
+                which.name()
+            );
             print!("{:>10}", "freq_hz");
             for k in main {
                 print!(" {k:>12}");

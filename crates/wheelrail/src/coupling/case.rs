@@ -84,7 +84,8 @@ pub struct SinglePointCase {
 impl SinglePointCase {
     /// Build for `model` with the low-spin or high-spin law.
     pub fn new(model: &Model, which: ContactModel) -> Result<Self> {
-        let geometry = ConformalGeometry::new(&model.operating, &model.wheel, model.rail.profile_radius_m)?;
+        let geometry =
+            ConformalGeometry::new(&model.operating, &model.wheel, model.rail.profile_radius_m)?;
         let hertz = Hertz::solve(
             geometry.curvature_a_per_m,
             geometry.curvature_b_per_m,
@@ -158,9 +159,11 @@ impl SinglePointCase {
     /// The linearised contact law at `freq_hz`.
     pub fn law(&self, freq_hz: f64) -> Result<LinearisedLaw> {
         match &self.contact {
-            SteadyContact::LowSpin(l) => {
-                l.linearise(freq_hz, self.model.contact.linearisation, &self.model.contact.transient)
-            }
+            SteadyContact::LowSpin(l) => l.linearise(
+                freq_hz,
+                self.model.contact.linearisation,
+                &self.model.contact.transient,
+            ),
             SteadyContact::HighSpin { law, .. } => Ok(*law),
         }
     }

@@ -173,7 +173,8 @@ impl TwoPointLoop {
     pub fn response(&self, s: Complex64, x: [Complex64; N]) -> Response {
         let lf = self.load_rows();
         let xy = self.xi_y_rows(s);
-        let dot = |r: &[Complex64; N]| -> Complex64 { r.iter().zip(x.iter()).map(|(a, b)| a * b).sum() };
+        let dot =
+            |r: &[Complex64; N]| -> Complex64 { r.iter().zip(x.iter()).map(|(a, b)| a * b).sum() };
         let xi_y = [dot(&xy[0]), dot(&xy[1])];
         let rail_load = [dot(&lf[0]), dot(&lf[1]), dot(&lf[2])];
         let v = self.speed_m_s;

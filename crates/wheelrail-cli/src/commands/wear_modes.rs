@@ -1,0 +1,84 @@
+//! `wheelrail wear-modes`: the two-point wear matrix P_ij(ω), its eigenvalues and
+//! eigenvector ratios Δ_A:Δ_B (Part 2 eqs 3–5), modes tracked continuously.
+
+use serde_json::json;
+use wheelrail::coupling::case::TwoPointCase;
+use wheelrail::track::receptance::Track;
+use wheelrail::wear::{track_modes, WearModes};
+use wheelrail::{Complex64, Model};
+
+use super::FreqArgs;
+use crate::output::clist;
+use crate::{CliError, DeckArgs};
+
+/// Two-point wear eigen-analysis over a frequency grid.
+#[derive(clap::Args, Debug)]
+pub struct WearModesCmd {
+    #[command(flatten)]
+    freq: FreqArgs,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Wear matrices and tracked modes over `freqs`.
+pub fn compute(
+    model: &Model,
+    freqs: &[f64],
+) -> Result<(Vec<[[Complex64; 2]; 2]>, Vec<WearModes>), CliError> {
+    let track = Track::new(model)?;
+    let case = TwoPointCase::new(model)?;
+    let mut ps = Vec::with_capacity(freqs.len());
+    let mut ms = Vec::with_capacity(freqs.len());
+    for f in freqs {
+        let (p, m) = case.wear(&track.at(*f)?)?;
+        ps.push(p);
+        ms.push(m);
+    }
+    track_modes(&mut ms);
+    Ok((ps, ms))
+}
+
+impl WearModesCmd {
+    /// Run.
+    pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
+        let deck = super::load_deck(args)?;
+        let model = deck.validate()?;
+        let freqs = self.freq.grid(model.frequency)?.frequencies_hz();
+        let (ps, ms) = compute(&model, &freqs)?;
+        let col =
+            |f: &dyn Fn(&WearModes) -> Complex64| -> Vec<Complex64> { ms.iter().map(f).collect() };
+        if self.json {
+            let pij =
+                |i: usize, j: usize| -> Vec<Complex64> { ps.iter().map(|p| p[i][j]).collect() };
+            let v = json!({
+                "frequency_hz": freqs,
+                "lambda1_w_per_m": clist(&col(&|m| m.eigenvalues[0])),
+                "lambda2_w_per_m": clist(&col(&|m| m.eigenvalues[1])),
+                "ratio1": clist(&col(&|m| m.ratios[0])),
+                "ratio2": clist(&col(&|m| m.ratios[1])),
+                "mode_names": ["displacement (ratio phase near 0 deg at the first frequency)", "rotation"],
+                "p11_w_per_m": clist(&pij(0, 0)),
+                "p12_w_per_m": clist(&pij(0, 1)),
+                "p21_w_per_m": clist(&pij(1, 0)),
+                "p22_w_per_m": clist(&pij(1, 1)),
+            });
+            println!("{}", crate::output::json_string(&v)?);
+        } else {
+            println!("# two-point wear modes: eigenvalues (W/m) and eigenvector ratios Delta_A:Delta_B (magnitude, phase deg)");
+            println!(
+                "{:>10} {:>12} {:>12} {:>9} {:>8} {:>12} {:>12} {:>9} {:>8}",
+                "freq_hz", "Re l1", "Im l1", "|r1|", "ph1", "Re l2", "Im l2", "|r2|", "ph2"
+            );
+            for (f, m) in freqs.iter().zip(ms.iter()) {
+                let [l1, l2] = m.eigenvalues;
+                let [r1, r2] = m.ratios;
+                println!(
+                    "{f:>10.1} {:>12.4e} {:>12.4e} {:>9.3} {:>8.1} {:>12.4e} {:>12.4e} {:>9.3} {:>8.1}",
+                    l1.re, l1.im, r1.norm(), r1.arg().to_degrees(), l2.re, l2.im, r2.norm(), r2.arg().to_degrees()
+                );
+            }
+        }
+        Ok(())
+    }
+}
