@@ -151,7 +151,81 @@ pub fn brush_factors(kappa: f64) -> Result<(Complex64, Complex64)> {
             allowed: "finite".to_string(),
         });
     }
+    if (0.0..=CHEB_KAPPA_MAX).contains(&kappa) {
+        return Ok(chebyshev().eval(kappa));
+    }
     Ok(brush_with_panels(kappa, panels_for(kappa)))
+}
+
+/// Upper end of the Chebyshev range of the brush factors (κ = 8 is 10 kHz at a = 3.5 mm,
+/// V = 27.8 m/s); above it the quadrature is used directly.
+pub const CHEB_KAPPA_MAX: f64 = 8.0;
+
+/// Degree of the Chebyshev expansion (coefficients fall below 1e-16 of R(0) by n ≈ 34).
+const CHEB_DEGREE: usize = 48;
+
+/// Chebyshev expansions of R_A and R_B on κ ∈ [0, κ_max], built once by interpolation at
+/// the Chebyshev–Gauss nodes from the quadrature itself. R_A, R_B are entire functions of κ,
+/// so the expansion converges geometrically; its error against the quadrature is below
+/// 1e-13 (tested), far below the quadrature's own accuracy. Cost: one Clenshaw recurrence
+/// (≈ 0.1 µs) instead of 60–120 complex exponentials.
+struct Chebyshev {
+    ra: [Complex64; CHEB_DEGREE],
+    rb: [Complex64; CHEB_DEGREE],
+}
+
+impl Chebyshev {
+    fn build() -> Self {
+        let n = CHEB_DEGREE;
+        let mut fa = vec![Complex64::new(0.0, 0.0); n];
+        let mut fb = vec![Complex64::new(0.0, 0.0); n];
+        for k in 0..n {
+            let x = (PI * (k as f64 + 0.5) / n as f64).cos();
+            let kappa = 0.5 * CHEB_KAPPA_MAX * (x + 1.0);
+            let (a, b) = brush_with_panels(kappa, panels_for(kappa) + 2);
+            fa[k] = a;
+            fb[k] = b;
+        }
+        let mut ra = [Complex64::new(0.0, 0.0); CHEB_DEGREE];
+        let mut rb = [Complex64::new(0.0, 0.0); CHEB_DEGREE];
+        for j in 0..n {
+            let mut sa = Complex64::new(0.0, 0.0);
+            let mut sb = Complex64::new(0.0, 0.0);
+            for k in 0..n {
+                let c = (PI * j as f64 * (k as f64 + 0.5) / n as f64).cos();
+                sa += fa[k] * c;
+                sb += fb[k] * c;
+            }
+            let scale = if j == 0 { 1.0 } else { 2.0 } / n as f64;
+            ra[j] = sa * scale;
+            rb[j] = sb * scale;
+        }
+        Chebyshev { ra, rb }
+    }
+
+    fn eval(&self, kappa: f64) -> (Complex64, Complex64) {
+        let x = 2.0 * kappa / CHEB_KAPPA_MAX - 1.0;
+        let clenshaw = |c: &[Complex64; CHEB_DEGREE]| {
+            let (mut b1, mut b2) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+            for cj in c.iter().skip(1).rev() {
+                let b0 = cj + b1 * (2.0 * x) - b2;
+                b2 = b1;
+                b1 = b0;
+            }
+            c[0] + b1 * x - b2
+        };
+        (clenshaw(&self.ra), clenshaw(&self.rb))
+    }
+}
+
+fn chebyshev() -> &'static Chebyshev {
+    static CHEB: OnceLock<Chebyshev> = OnceLock::new();
+    CHEB.get_or_init(Chebyshev::build)
+}
+
+/// The brush factors by direct quadrature (no Chebyshev), for tests and κ > κ_max.
+pub fn brush_factors_quadrature(kappa: f64) -> (Complex64, Complex64) {
+    brush_with_panels(kappa, panels_for(kappa) + 2)
 }
 
 /// First-order lag 1/(1 + iκ ℓ_r/a) (contact.md §3.5 "Alternative"), applied to both
@@ -205,6 +279,23 @@ pub fn transient_factors(model: &Transient, kappa: f64) -> Result<(Complex64, Co
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn chebyshev_matches_quadrature_to_1e13() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=4000 {
+            let kappa = CHEB_KAPPA_MAX * i as f64 / 4000.0;
+            let (a, b) = brush_factors(kappa).expect("finite");
+            let (qa, qb) = brush_factors_quadrature(kappa);
+            worst = worst.max((a - qa).norm()).max((b - qb).norm());
+        }
+        assert!(worst < 1e-13, "worst {worst}");
+        // beyond the range the quadrature is used and stays continuous
+        let (a, _) = brush_factors(CHEB_KAPPA_MAX * (1.0 + 1e-12)).expect("finite");
+        let (c, _) = brush_factors(CHEB_KAPPA_MAX).expect("finite");
+        assert!((a - c).norm() < 1e-12);
+    }
+
     use super::*;
 
     #[test]

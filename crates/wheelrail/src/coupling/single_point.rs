@@ -10,7 +10,7 @@
 use num_complex::Complex64;
 
 use crate::contact::{LinearisedLaw, SteadyForces};
-use crate::numerics::linalg::{mat_vec, Lu};
+use crate::numerics::linalg::{mat_vec, solve_identity_tail};
 use crate::params::{CouplingForm, CouplingOptions};
 use crate::{Error, Result};
 
@@ -261,14 +261,19 @@ impl SinglePoint {
     ) -> Result<Vec<Response>> {
         let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * freq_hz);
         let a = self.system(s, h_r, law);
-        let lu = Lu::new(a).ok_or(Error::Singular {
+        // Rows 5–7 are the explicit law (identity on Q′): solve the 5×5 Schur complement.
+        let rhs: Vec<[Complex64; 5]> = inputs
+            .iter()
+            .map(|inp| {
+                let b = self.rhs(inp);
+                [b[0], b[1], b[2], b[3], b[4]]
+            })
+            .collect();
+        let xs = solve_identity_tail::<N, 5>(&a, &rhs).ok_or(Error::Singular {
             what: "single-point closed loop",
             freq_hz,
         })?;
-        Ok(inputs
-            .iter()
-            .map(|inp| self.response(s, lu.solve(&self.rhs(inp))))
-            .collect())
+        Ok(xs.into_iter().map(|x| self.response(s, x)).collect())
     }
 
     /// Derived outputs of a solution x at s (coupling.md §2.5, §4).

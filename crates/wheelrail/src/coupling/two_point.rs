@@ -7,7 +7,7 @@
 use num_complex::Complex64;
 
 use crate::contact::{LinearisedLaw, SteadyForces};
-use crate::numerics::linalg::Lu;
+use crate::numerics::linalg::solve_identity_tail;
 use crate::{Error, Result};
 
 /// Number of unknowns of the two-point loop.
@@ -159,14 +159,20 @@ impl TwoPointLoop {
         inputs: &[[Complex64; 2]],
     ) -> Result<Vec<Response>> {
         let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * freq_hz);
-        let lu = Lu::new(self.system(s, h_r, laws)).ok_or(Error::Singular {
+        let a = self.system(s, h_r, laws);
+        // Rows 5–8 are the explicit laws (identity on Q′): solve the 5×5 Schur complement.
+        let rhs: Vec<[Complex64; 5]> = inputs
+            .iter()
+            .map(|d| {
+                let b = self.rhs(*d);
+                [b[0], b[1], b[2], b[3], b[4]]
+            })
+            .collect();
+        let xs = solve_identity_tail::<N, 5>(&a, &rhs).ok_or(Error::Singular {
             what: "two-point closed loop",
             freq_hz,
         })?;
-        Ok(inputs
-            .iter()
-            .map(|d| self.response(s, lu.solve(&self.rhs(*d))))
-            .collect())
+        Ok(xs.into_iter().map(|x| self.response(s, x)).collect())
     }
 
     /// Derived outputs of a solution x.

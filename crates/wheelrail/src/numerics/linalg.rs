@@ -116,6 +116,54 @@ pub fn mat_vec<const N: usize>(a: &[[Complex64; N]; N], x: &[Complex64; N]) -> [
     y
 }
 
+/// Schur complement of a matrix whose trailing (N−K)×(N−K) block is the identity:
+/// for A = [[A11, A12], [A21, I]], returns A11 − A12·A21 (K×K). Then A x = [b1, 0] is
+/// solved by (A11 − A12 A21) x1 = b1, x2 = −A21 x1, and det A = det(A11 − A12 A21).
+/// The closed loops have this form: their last rows are the explicit contact law Q′ = …
+/// (`docs/model/coupling.md` §2.4).
+pub fn schur_identity_tail<const N: usize, const K: usize>(
+    a: &[[Complex64; N]; N],
+) -> [[Complex64; K]; K] {
+    debug_assert!(K < N);
+    let mut r = [[Complex64::new(0.0, 0.0); K]; K];
+    for i in 0..K {
+        for j in 0..K {
+            let mut v = a[i][j];
+            for m in K..N {
+                v -= a[i][m] * a[m][j];
+            }
+            r[i][j] = v;
+        }
+    }
+    r
+}
+
+/// Solve A x = b for A of the [`schur_identity_tail`] form and b with zero tail, by the
+/// K×K Schur complement. Returns `None` if that complement is singular.
+pub fn solve_identity_tail<const N: usize, const K: usize>(
+    a: &[[Complex64; N]; N],
+    rhs: &[[Complex64; K]],
+) -> Option<Vec<[Complex64; N]>> {
+    let lu = Lu::new(schur_identity_tail::<N, K>(a))?;
+    Some(
+        rhs.iter()
+            .map(|b| {
+                let x1 = lu.solve(b);
+                let mut x = [Complex64::new(0.0, 0.0); N];
+                x[..K].copy_from_slice(&x1);
+                for m in K..N {
+                    let mut v = Complex64::new(0.0, 0.0);
+                    for j in 0..K {
+                        v -= a[m][j] * x1[j];
+                    }
+                    x[m] = v;
+                }
+                x
+            })
+            .collect(),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -159,6 +207,38 @@ mod tests {
         ];
         let d = Lu::new(a).expect("regular").determinant();
         assert!((d - c(0.0, -30.0)).norm() < 1e-12, "{d}");
+    }
+
+    #[test]
+    fn identity_tail_solve_matches_full_lu() {
+        let mut a = [[c(0.0, 0.0); 6]; 6];
+        for (i, row) in a.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                let t = (i * 5 + j * 2) as f64;
+                *v = c(
+                    (t * 0.41).sin() + if i == j { 2.0 } else { 0.0 },
+                    (t * 0.13).cos(),
+                );
+            }
+        }
+        for i in 4..6 {
+            for j in 4..6 {
+                a[i][j] = c(if i == j { 1.0 } else { 0.0 }, 0.0);
+            }
+        }
+        let b = [c(1.0, -1.0), c(0.5, 2.0), c(-3.0, 0.0), c(0.0, 1.0)];
+        let mut bf = [c(0.0, 0.0); 6];
+        bf[..4].copy_from_slice(&b);
+        let full = Lu::new(a).expect("regular").solve(&bf);
+        let red = solve_identity_tail::<6, 4>(&a, &[b]).expect("regular");
+        for k in 0..6 {
+            assert!((full[k] - red[0][k]).norm() < 1e-12);
+        }
+        let d_full = Lu::new(a).expect("regular").determinant();
+        let d_red = Lu::new(schur_identity_tail::<6, 4>(&a))
+            .expect("regular")
+            .determinant();
+        assert!((d_full - d_red).norm() < 1e-12 * d_full.norm());
     }
 
     #[test]
