@@ -1,0 +1,1062 @@
+//! Tests of the high-spin (full slip with spin) law, `docs/model/contact.md` §4, §6.2 and
+//! checks 18, 19, 21, 44 of §7; derivations in `docs/model/full_slip.md`.
+//!
+//! Run with `--nocapture` to see the convergence tables and the numbers of §4.3.
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
+use std::f64::consts::PI;
+
+use wheelrail::contact::full_slip::{
+    automatic_ray_count, FullSlip, FullSlipInput, PoleLocation, RayRule,
+};
+use wheelrail::numerics::gauss::GaussLegendre;
+use wheelrail::params::LoadTerm;
+use wheelrail::{Complex64, Error};
+
+// ---------------------------------------------------------------------------------------
+// Reference data (contact.md §4.3): K = 51, P0 = 50 kN, μ = 0.4, ξs = sin(0.071)/0.46.
+
+const P0: f64 = 50e3;
+const MU: f64 = 0.4;
+const XI: f64 = 1.45e-3;
+const V: f64 = 27.8;
+
+fn spin() -> f64 {
+    (0.071f64).sin() / 0.46
+}
+
+/// Hertz semi-axes at K = 51 (contact.md §2.6 table): κ_H = 1 or 2.
+fn axes(kappa_h: u8) -> (f64, f64) {
+    match kappa_h {
+        1 => (2.870e-3, 23.08e-3),
+        _ => (3.616e-3, 29.08e-3),
+    }
+}
+
+fn input(a: f64, b: f64, p: f64, mu: f64, xx: f64, xy: f64, xs: f64) -> FullSlipInput {
+    FullSlipInput {
+        semi_axis_x_m: a,
+        semi_axis_y_m: b,
+        load_n: p,
+        friction: mu,
+        creepage_x: xx,
+        creepage_y: xy,
+        spin_per_m: xs,
+    }
+}
+
+fn reference_input(kappa_h: u8, s1: f64, s2: f64) -> FullSlipInput {
+    let (a, b) = axes(kappa_h);
+    input(a, b, P0, MU, s1 * XI, s2 * XI, spin())
+}
+
+/// A scalar output of the law.
+type Getter<'a> = &'a dyn Fn(&FullSlip) -> f64;
+
+fn law(inp: FullSlipInput) -> FullSlip {
+    FullSlip::new(inp).expect("valid input")
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Deterministic pseudo-random numbers (xorshift64*), uniform on [0, 1).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+    /// Log-uniform magnitude with random sign.
+    fn signed_log(&mut self, lo: f64, hi: f64) -> f64 {
+        let m = (self.range(lo.ln(), hi.ln())).exp();
+        if self.next() < 0.5 {
+            -m
+        } else {
+            m
+        }
+    }
+}
+
+/// Random operating points: ellipse ratio 0.05–2, creepages 1e-5…1e-1, spin 1e-3…10 /m,
+/// poles inside and outside.
+fn random_inputs(n: usize, seed: u64) -> Vec<FullSlipInput> {
+    let mut rng = Rng(seed);
+    (0..n)
+        .map(|_| {
+            let b = rng.range(4e-3, 30e-3);
+            let a = b * rng.range(0.05, 2.0);
+            let p = rng.range(5e3, 150e3);
+            let mu = rng.range(0.1, 0.6);
+            let xs = rng.signed_log(1e-3, 10.0);
+            // Scale the creepages to the spin so the pole lands near the patch often.
+            let scale = xs.abs() * b * rng.range(0.01, 5.0);
+            let xx = rng.range(-1.0, 1.0) * scale;
+            let xy = rng.range(-1.0, 1.0) * scale * a / b;
+            input(a, b, p, mu, xx, xy, xs)
+        })
+        .collect()
+}
+
+/// Magnitude scales for rows/columns (ξx, ξy, ξs) → (1, 1, 1/b) so tangent entries compare.
+fn tangent_scale(h: &[[f64; 3]; 3], b: f64) -> f64 {
+    let s = [1.0, 1.0, 1.0 / b];
+    let mut m = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            m = m.max((h[i][j] * s[i] * s[j]).abs());
+        }
+    }
+    m
+}
+
+fn tangent_diff(h1: &[[f64; 3]; 3], h2: &[[f64; 3]; 3], b: f64) -> f64 {
+    let s = [1.0, 1.0, 1.0 / b];
+    let mut m = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            m = m.max(((h1[i][j] - h2[i][j]) * s[i] * s[j]).abs());
+        }
+    }
+    m / tangent_scale(h2, b)
+}
+
+/// Largest force/moment difference relative to μP (moment over μPb).
+fn force_diff(f1: &FullSlip, f2: &FullSlip) -> f64 {
+    let inp = f2.input();
+    let mu_p = inp.friction * inp.load_n;
+    let b = inp.semi_axis_y_m;
+    ((f1.force_x_n() - f2.force_x_n()).abs())
+        .max((f1.force_y_n() - f2.force_y_n()).abs())
+        .max((f1.moment_z_nm() - f2.moment_z_nm()).abs() / b)
+        / mu_p
+}
+
+// ---------------------------------------------------------------------------------------
+// §4.3 reference values.
+
+#[test]
+fn reference_values_kappa_1() {
+    let fs = law(reference_input(1, 1.0, -1.0));
+    let h = fs.tangent();
+    let b = axes(1).1;
+    println!(
+        "κH=1: Q0 = ({:.1}, {:.1}) N, |Q0|/μP0 = {:.4}, Mz0 = {:.2} N m ({:.4} μP0 b), W0 = {:.1} W",
+        fs.force_x_n(),
+        fs.force_y_n(),
+        fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0),
+        fs.moment_z_nm(),
+        fs.moment_z_nm() / (MU * P0 * b),
+        fs.frictional_power_w(V)
+    );
+    println!("  H = {h:.1?}");
+    assert_eq!(fs.pole_location(), PoleLocation::Outside);
+    assert!(rel(fs.force_x_n(), -9.37e3) < 0.01);
+    assert!(rel(fs.force_y_n(), 13.55e3) < 0.01);
+    assert!(rel(fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0), 0.824) < 0.01);
+    assert!(rel(fs.moment_z_nm(), -99.2) < 0.01);
+    assert!(rel(fs.moment_z_nm() / (MU * P0 * b), -0.215) < 0.01);
+    assert!(rel(h[0][0], -5.74e6) < 0.01);
+    assert!(rel(h[0][1], -1.80e6) < 0.01);
+    assert!(rel(h[1][0], -1.80e6) < 0.01);
+    assert!(rel(h[1][1], -3.71e6) < 0.01);
+    assert!(rel(h[0][2], 3.71e4) < 0.01);
+    assert!(rel(h[1][2], -1.80e4) < 0.01);
+    assert!(rel(h[2][2], -518.0) < 0.01);
+    assert!(rel(fs.frictional_power_w(V), 1.35e3) < 0.01);
+    // Check-26 lever arm |M_z0/Q_x0| = 10.6 mm (contact.md §6.2).
+    assert!(rel((fs.moment_z_nm() / fs.force_x_n()).abs(), 10.6e-3) < 0.01);
+}
+
+#[test]
+fn reference_values_kappa_2() {
+    let fs = law(reference_input(2, 1.0, -1.0));
+    let h = fs.tangent();
+    let b = axes(2).1;
+    println!(
+        "κH=2: Q0 = ({:.1}, {:.1}) N, |Q0|/μP0 = {:.4}, Mz0 = {:.2} N m ({:.4} μP0 b), W0 = {:.1} W",
+        fs.force_x_n(),
+        fs.force_y_n(),
+        fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0),
+        fs.moment_z_nm(),
+        fs.moment_z_nm() / (MU * P0 * b),
+        fs.frictional_power_w(V)
+    );
+    println!("  H = {h:.1?}");
+    assert!(rel(fs.force_x_n(), -8.04e3) < 0.01);
+    assert!(rel(fs.force_y_n(), 12.78e3) < 0.01);
+    assert!(rel(fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0), 0.755) < 0.01);
+    assert!(rel(fs.moment_z_nm(), -147.1) < 0.01);
+    assert!(rel(fs.moment_z_nm() / (MU * P0 * b), -0.253) < 0.01);
+    assert!(rel(h[0][0], -5.15e6) < 0.01);
+    assert!(rel(h[0][1], -1.18e6) < 0.01);
+    assert!(rel(h[1][1], -3.84e6) < 0.01);
+    assert!(rel(h[0][2], 3.73e4) < 0.01);
+    assert!(rel(h[1][2], -2.50e4) < 0.01);
+    assert!(rel(h[2][2], -585.0) < 0.01);
+    // Lever arm 18.3 mm (contact.md §6.2).
+    assert!(rel((fs.moment_z_nm() / fs.force_x_n()).abs(), 18.3e-3) < 0.01);
+}
+
+#[test]
+fn sign_symmetries_sigma1_sigma2() {
+    // contact.md §4.3: Q_x0 = −9373 σ1, Q_y0 = −13549 σ2, S12 = +1.80e6 σ1σ2,
+    // s_x = +3.71e4 σ1, s_y = +1.80e4 σ2; S11, S22, M_z0, m unchanged. Exact mirror symmetries.
+    for kappa in [1u8, 2] {
+        let base = law(reference_input(kappa, 1.0, 1.0));
+        let hb = base.tangent();
+        if kappa == 1 {
+            assert!(rel(base.force_x_n(), -9373.0) < 1e-3);
+            assert!(rel(base.force_y_n(), -13549.0) < 1e-3);
+            assert!(rel(hb[0][1], 1.80e6) < 0.01);
+            assert!(rel(hb[0][2], 3.71e4) < 0.01);
+            assert!(rel(hb[1][2], 1.80e4) < 0.01);
+        }
+        for (s1, s2) in [(1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+            let fs = law(reference_input(kappa, s1, s2));
+            let h = fs.tangent();
+            let tol = 1e-12;
+            assert!(rel(fs.force_x_n(), s1 * base.force_x_n()) < tol);
+            assert!(rel(fs.force_y_n(), s2 * base.force_y_n()) < tol);
+            assert!(rel(fs.moment_z_nm(), base.moment_z_nm()) < tol);
+            assert!(rel(fs.dissipation_n(), base.dissipation_n()) < tol);
+            assert!(rel(h[0][0], hb[0][0]) < tol);
+            assert!(rel(h[1][1], hb[1][1]) < tol);
+            assert!(rel(h[0][1], s1 * s2 * hb[0][1]) < tol);
+            assert!(rel(h[0][2], s1 * hb[0][2]) < tol);
+            assert!(rel(h[1][2], s2 * hb[1][2]) < tol);
+            assert!(rel(h[2][2], hb[2][2]) < tol);
+        }
+    }
+}
+
+#[test]
+fn saturation_table_along_45_degrees() {
+    // contact.md §4.3 "Q0 → μP0 at creepages ≈ 0.002", K = 51; values printed to 2 digits.
+    let mags = [0.5e-3, 1e-3, 2.05e-3, 3e-3, 4e-3, 6e-3];
+    let tables = [
+        (1u8, [0.37, 0.59, 0.82, 0.91, 0.95, 0.98]),
+        (2u8, [0.30, 0.52, 0.76, 0.86, 0.92, 0.97]),
+    ];
+    for (kappa, expect) in tables {
+        let (a, b) = axes(kappa);
+        let mut prev = 0.0;
+        print!("κH={kappa}: |Q0|/μP0 =");
+        for (m, e) in mags.iter().zip(expect) {
+            let c = m / 2f64.sqrt();
+            let fs = law(input(a, b, P0, MU, c, -c, spin()));
+            let r = fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0);
+            print!(" {r:.4}");
+            // Two-digit table; its 0.76 (κH = 2, reference) is the 0.755 of the Q0 row rounded up.
+            assert!((r - e).abs() <= 0.006, "κH={kappa}, |ξ|={m}: {r} vs {e}");
+            assert!(r > prev);
+            prev = r;
+        }
+        println!();
+    }
+    // Check 21 acceptance: ≥ 0.7 at the reference point; ≥ 0.9 at 3e-3 for κH = 1.
+    let r = |kappa: u8, m: f64| {
+        let (a, b) = axes(kappa);
+        let c = m / 2f64.sqrt();
+        let fs = law(input(a, b, P0, MU, c, -c, spin()));
+        fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0)
+    };
+    assert!(r(1, 2.05e-3) >= 0.7 && r(2, 2.05e-3) >= 0.7);
+    assert!(r(1, 3e-3) >= 0.9);
+}
+
+// ---------------------------------------------------------------------------------------
+// Properties (contact.md §4.1, check 44).
+
+#[test]
+fn force_bounded_by_mu_p() {
+    for inp in random_inputs(400, 0x1234_5678) {
+        let fs = law(inp);
+        let mu_p = inp.friction * inp.load_n;
+        let q = fs.force_x_n().hypot(fs.force_y_n());
+        assert!(
+            q <= mu_p * (1.0 + 1e-12),
+            "{inp:?}: |Q| = {q} > μP = {mu_p}"
+        );
+        assert!(q < mu_p, "with spin the force is strictly below μP");
+        assert!(fs.dissipation_n() > 0.0);
+        // |M_z| ≤ μ∬p|r|dA ≤ μP max(a, b).
+        assert!(fs.moment_z_nm().abs() <= mu_p * inp.semi_axis_x_m.max(inp.semi_axis_y_m));
+    }
+}
+
+#[test]
+fn force_saturates_as_creepage_grows() {
+    let (a, b) = axes(1);
+    let mut prev = 0.0;
+    for m in [1e-4, 1e-3, 1e-2, 1e-1, 1.0] {
+        let c = m / 2f64.sqrt();
+        let fs = law(input(a, b, P0, MU, c, -c, spin()));
+        let r = fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0);
+        assert!(r > prev && r < 1.0);
+        prev = r;
+    }
+    assert!(prev > 1.0 - 1e-4, "{prev}");
+    // Pure creepage is exactly saturated.
+    let fs = law(input(a, b, P0, MU, 1e-3, -2e-3, 0.0));
+    let r = fs.force_x_n().hypot(fs.force_y_n()) / (MU * P0);
+    assert!((r - 1.0).abs() < 1e-15);
+}
+
+#[test]
+fn tangent_symmetric_and_euler() {
+    let mut cases = random_inputs(300, 0xdead_beef);
+    cases.push(reference_input(1, 1.0, -1.0));
+    cases.push(reference_input(2, 1.0, -1.0));
+    let (a, b) = axes(1);
+    cases.push(input(a, b, P0, MU, XI, -0.29e-3, spin())); // pole inside
+    cases.push(input(a, b, P0, MU, 0.0, 0.0, spin())); // pole at the centre
+    cases.push(input(a, b, P0, MU, XI, -XI, 0.0)); // pure creepage
+    let mut worst_sym = 0.0f64;
+    let mut worst_euler = 0.0f64;
+    for inp in cases {
+        let fs = law(inp);
+        let h = fs.tangent();
+        let b = inp.semi_axis_y_m;
+        let scale = tangent_scale(&h, b);
+        let s = [1.0, 1.0, 1.0 / b];
+        for i in 0..3 {
+            for j in 0..3 {
+                let d = (h[i][j] - h[j][i]).abs() * s[i] * s[j] / scale;
+                worst_sym = worst_sym.max(d);
+            }
+        }
+        // H·ξ0 = 0 (rows) — and ξ0ᵀH = 0, the §6.2 identity Q′·ξ0 + M′ξs0 = 0 at fixed load.
+        let x = [inp.creepage_x, inp.creepage_y, inp.spin_per_m];
+        let xs = [x[0], x[1], x[2] * b];
+        let xnorm = xs.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        for i in 0..3 {
+            let row: f64 = (0..3).map(|j| h[i][j] * x[j]).sum();
+            let col: f64 = (0..3).map(|j| h[j][i] * x[j]).sum();
+            worst_euler = worst_euler.max(row.abs() * s[i] / (scale * xnorm));
+            worst_euler = worst_euler.max(col.abs() * s[i] / (scale * xnorm));
+        }
+        // Negative semi-definite (H = −∇²D, D convex): diagonal ≤ 0.
+        assert!(h[0][0] <= 0.0 && h[1][1] <= 0.0 && h[2][2] <= 0.0);
+    }
+    println!("tangent: worst asymmetry {worst_sym:.1e}, worst |H·ξ0| {worst_euler:.1e}");
+    assert!(worst_sym < 1e-15, "{worst_sym}");
+    assert!(worst_euler < 1e-13, "{worst_euler}");
+}
+
+#[test]
+fn power_equals_v_times_dissipation() {
+    let mut cases = random_inputs(200, 42);
+    cases.push(reference_input(1, 1.0, -1.0));
+    for inp in cases {
+        let fs = law(inp);
+        let w_forces = -V
+            * (fs.force_x_n() * inp.creepage_x
+                + fs.force_y_n() * inp.creepage_y
+                + fs.moment_z_nm() * inp.spin_per_m);
+        let w = fs.frictional_power_w(V);
+        assert!(rel(w, V * fs.dissipation_n()) < 1e-15);
+        assert!(rel(w_forces, w) < 1e-12, "{inp:?}: {w_forces} vs {w}");
+        let st = fs.steady_forces(V).unwrap();
+        assert!(rel(st.w0_w, w) < 1e-15);
+        assert_eq!(st.qx0_n.to_bits(), fs.force_x_n().to_bits());
+        assert_eq!(st.qy0_n.to_bits(), fs.force_y_n().to_bits());
+        assert_eq!(st.mz0_nm.to_bits(), fs.moment_z_nm().to_bits());
+        assert!(rel(fs.spin_power_w(V), -V * fs.moment_z_nm() * inp.spin_per_m) < 1e-15);
+    }
+    // At the reference point the spin part of W0 is positive.
+    assert!(law(reference_input(1, 1.0, -1.0)).spin_power_w(V) > 0.0);
+}
+
+#[test]
+fn dissipation_identity_with_full_load_term() {
+    // contact.md §6.2: W′ (six terms, Full load term) =
+    // −V(Q0·ξ′ + M_z0 ξ′s) + ((W0 + W_s0/3)/P0) P′.
+    let mut rng = Rng(7);
+    let mut cases = random_inputs(100, 99);
+    cases.push(reference_input(1, 1.0, -1.0));
+    cases.push(reference_input(2, -1.0, 1.0));
+    for inp in cases {
+        let fs = law(inp);
+        let lin = fs.linearise(LoadTerm::Full);
+        let xi0 = [inp.creepage_x, inp.creepage_y, inp.spin_per_m];
+        let f0 = [fs.force_x_n(), fs.force_y_n(), fs.moment_z_nm()];
+        let mut c = || Complex64::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+        let b = inp.semi_axis_y_m;
+        let dxi = [1e-4 * c(), 1e-4 * c(), 1e-4 / b * c()];
+        let dp = 1e3 * c();
+        let mut df = [Complex64::new(0.0, 0.0); 3];
+        for i in 0..3 {
+            df[i] = lin.load_term[i] * dp;
+            for j in 0..3 {
+                df[i] += lin.s_matrix[i][j] * dxi[j];
+            }
+        }
+        let mut six = Complex64::new(0.0, 0.0);
+        for i in 0..3 {
+            six += f0[i] * dxi[i] + df[i] * xi0[i];
+        }
+        six *= -V;
+        let w0 = fs.frictional_power_w(V);
+        let ws0 = fs.spin_power_w(V);
+        let mut steady = Complex64::new(0.0, 0.0);
+        for i in 0..3 {
+            steady += f0[i] * dxi[i];
+        }
+        let ident = -V * steady + (w0 + ws0 / 3.0) / inp.load_n * dp;
+        // Scale: the largest single term.
+        let mut scale = (V * steady)
+            .norm()
+            .max(((w0 + ws0 / 3.0) / inp.load_n * dp).norm());
+        for i in 0..3 {
+            scale = scale.max((V * df[i] * xi0[i]).norm());
+        }
+        assert!(
+            (six - ident).norm() < 1e-12 * scale,
+            "{inp:?}: {six} vs {ident}"
+        );
+    }
+}
+
+#[test]
+fn load_term_full_and_size_only() {
+    for kappa in [1u8, 2] {
+        let inp = reference_input(kappa, 1.0, -1.0);
+        let fs = law(inp);
+        let full = fs.load_derivative(LoadTerm::Full);
+        let size = fs.load_derivative(LoadTerm::SizeOnly);
+        let h = fs.tangent();
+        let xs = inp.spin_per_m;
+        // Formulas of contact.md §4.2.
+        assert!(rel(full[0], fs.force_x_n() / P0 + h[0][2] * xs / (3.0 * P0)) < 1e-14);
+        assert!(rel(full[1], fs.force_y_n() / P0 + h[1][2] * xs / (3.0 * P0)) < 1e-14);
+        assert!(
+            rel(
+                full[2],
+                4.0 * fs.moment_z_nm() / (3.0 * P0) + h[2][2] * xs / (3.0 * P0)
+            ) < 1e-14
+        );
+        // Full − SizeOnly is the μP-proportional part (Q0/P0, M_z0/P0).
+        assert!(rel(full[0] - size[0], fs.force_x_n() / P0) < 1e-12);
+        assert!(rel(full[1] - size[1], fs.force_y_n() / P0) < 1e-12);
+        assert!(rel(full[2] - size[2], fs.moment_z_nm() / P0) < 1e-12);
+
+        // Independent check by central differences in P with a, b ∝ P^{1/3}, creepages fixed.
+        let (a, b) = (inp.semi_axis_x_m, inp.semi_axis_y_m);
+        let dp = 1.0;
+        let at = |p: f64, mu_p_load: f64| {
+            let r = (p / P0).cbrt();
+            law(input(
+                a * r,
+                b * r,
+                mu_p_load,
+                MU,
+                inp.creepage_x,
+                inp.creepage_y,
+                xs,
+            ))
+        };
+        let fd = |g: Getter, mu_p_follows: bool| {
+            let (lp, lm) = if mu_p_follows {
+                (P0 + dp, P0 - dp)
+            } else {
+                (P0, P0)
+            };
+            (g(&at(P0 + dp, lp)) - g(&at(P0 - dp, lm))) / (2.0 * dp)
+        };
+        let getters: [Getter; 3] = [
+            &|f: &FullSlip| f.force_x_n(),
+            &|f: &FullSlip| f.force_y_n(),
+            &|f: &FullSlip| f.moment_z_nm(),
+        ];
+        for i in 0..3 {
+            let fd_full = fd(getters[i], true);
+            let fd_size = fd(getters[i], false);
+            assert!(
+                rel(full[i], fd_full) < 1e-6,
+                "Full {i}: {} vs {fd_full}",
+                full[i]
+            );
+            assert!(
+                rel(size[i], fd_size) < 1e-6,
+                "Size {i}: {} vs {fd_size}",
+                size[i]
+            );
+        }
+        println!(
+            "κH={kappa}: load term Full = ({:.4e}, {:.4e}, {:.4e} m), SizeOnly = ({:.4e}, {:.4e}, {:.4e} m)",
+            full[0], full[1], full[2], size[0], size[1], size[2]
+        );
+    }
+}
+
+#[test]
+fn linearised_law_is_real_tangent_plus_load_term() {
+    let fs = law(reference_input(1, 1.0, -1.0));
+    for lt in [LoadTerm::Full, LoadTerm::SizeOnly] {
+        let lin = fs.linearise(lt);
+        let h = fs.tangent();
+        let p = fs.load_derivative(lt);
+        for i in 0..3 {
+            assert_eq!(lin.load_term[i], Complex64::new(p[i], 0.0));
+            for j in 0..3 {
+                assert_eq!(lin.s_matrix[i][j], Complex64::new(h[i][j], 0.0));
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Scaling (checks 18, 19; contact.md §4.1(iii), §4.2).
+
+#[test]
+fn scaling_with_load_and_friction() {
+    // At fixed dimensionless creepage (ξ and ξs·b fixed), with a, b ∝ P^{1/3}:
+    // Q, S ∝ μP; s, M_z ∝ μP^{4/3}; m ∝ μP^{5/3}; W0 ∝ μP. Exponents from 25/50/100 kN.
+    let (a0, b0) = axes(1);
+    let eval = |p: f64, mu: f64| {
+        let r = (p / P0).cbrt();
+        law(input(a0 * r, b0 * r, p, mu, XI, -XI, spin() / r))
+    };
+    let loads = [25e3, 50e3, 100e3];
+    for mu in [0.2, 0.4] {
+        let fs: Vec<FullSlip> = loads.iter().map(|&p| eval(p, mu)).collect();
+        let expo = |g: Getter, i: usize, j: usize| {
+            (g(&fs[j]) / g(&fs[i])).ln() / (loads[j] / loads[i]).ln()
+        };
+        let checks: [(&str, Getter, f64); 9] = [
+            ("Qx", &|f| f.force_x_n(), 1.0),
+            ("Mz", &|f| f.moment_z_nm(), 4.0 / 3.0),
+            ("W0", &|f| f.frictional_power_w(V), 1.0),
+            ("S11", &|f| f.tangent()[0][0], 1.0),
+            ("S12", &|f| f.tangent()[0][1], 1.0),
+            ("S22", &|f| f.tangent()[1][1], 1.0),
+            ("s_x", &|f| f.tangent()[0][2], 4.0 / 3.0),
+            ("s_y", &|f| f.tangent()[1][2], 4.0 / 3.0),
+            ("m", &|f| f.tangent()[2][2], 5.0 / 3.0),
+        ];
+        for (name, g, want) in checks {
+            for (i, j) in [(0, 1), (1, 2), (0, 2)] {
+                let e = expo(g, i, j);
+                assert!(
+                    (e - want).abs() < 1e-10,
+                    "μ={mu} {name}: exponent {e} vs {want}"
+                );
+            }
+        }
+        if mu > 0.3 {
+            println!(
+                "scaling exponents (25→100 kN): S11 {:.12}, s_x {:.12}, m {:.12}, W0 {:.12}",
+                expo(&|f| f.tangent()[0][0], 0, 2),
+                expo(&|f| f.tangent()[0][2], 0, 2),
+                expo(&|f| f.tangent()[2][2], 0, 2),
+                expo(&|f| f.frictional_power_w(V), 0, 2)
+            );
+        }
+    }
+    // Proportional to μ at fixed everything else.
+    for p in loads {
+        let f2 = eval(p, 0.2);
+        let f4 = eval(p, 0.4);
+        assert!(rel(f4.force_x_n(), 2.0 * f2.force_x_n()) < 1e-14);
+        assert!(rel(f4.frictional_power_w(V), 2.0 * f2.frictional_power_w(V)) < 1e-14);
+        assert!(rel(f4.tangent()[0][2], 2.0 * f2.tangent()[0][2]) < 1e-14);
+        assert!(rel(f4.tangent()[2][2], 2.0 * f2.tangent()[2][2]) < 1e-14);
+    }
+    // For information: at fixed *physical* ξs (a, b ∝ P^{1/3}) W0 is not exactly ∝ μP0.
+    let phys: Vec<f64> = loads
+        .iter()
+        .map(|&p| {
+            let r = (p / P0).cbrt();
+            law(input(a0 * r, b0 * r, p, MU, XI, -XI, spin())).frictional_power_w(V) / p
+        })
+        .collect();
+    println!(
+        "W0/P0 at fixed physical ξs, P0 = 25/50/100 kN: {:.4} / {:.4} / {:.4} W/N",
+        phys[0], phys[1], phys[2]
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Independent checks: finite differences, brute force.
+
+fn central_difference_tangent(inp: FullSlipInput) -> [[f64; 3]; 3] {
+    let b = inp.semi_axis_y_m;
+    let steps = [1e-7, 1e-7, 1e-7 / b];
+    let mut h = [[0.0; 3]; 3];
+    for j in 0..3 {
+        let mut plus = inp;
+        let mut minus = inp;
+        match j {
+            0 => {
+                plus.creepage_x += steps[0];
+                minus.creepage_x -= steps[0];
+            }
+            1 => {
+                plus.creepage_y += steps[1];
+                minus.creepage_y -= steps[1];
+            }
+            _ => {
+                plus.spin_per_m += steps[2];
+                minus.spin_per_m -= steps[2];
+            }
+        }
+        let fp = law(plus);
+        let fm = law(minus);
+        let d = 2.0 * steps[j];
+        h[0][j] = (fp.force_x_n() - fm.force_x_n()) / d;
+        h[1][j] = (fp.force_y_n() - fm.force_y_n()) / d;
+        h[2][j] = (fp.moment_z_nm() - fm.moment_z_nm()) / d;
+    }
+    h
+}
+
+#[test]
+fn tangent_against_central_differences() {
+    let (a, b) = axes(1);
+    let cases = [
+        reference_input(1, 1.0, -1.0),
+        reference_input(2, -1.0, -1.0),
+        input(a, b, P0, MU, XI, -0.29e-3, spin()), // pole inside
+        input(a, b, P0, MU, 0.3e-3, 0.2e-3, spin()), // pole inside, off-axis
+        input(a, b, P0, MU, 2e-3, 0.0, 0.05),      // pole outside along y
+    ];
+    for inp in cases {
+        let fs = law(inp);
+        let fd = central_difference_tangent(inp);
+        let e = tangent_diff(&fd, &fs.tangent(), inp.semi_axis_y_m);
+        println!("FD vs analytic tangent ({:?}): {e:.1e}", fs.pole_location());
+        assert!(e < 1e-6, "{inp:?}: {e}");
+    }
+}
+
+/// Brute force over the scaled unit disc in polar coordinates about its centre,
+/// X = r cos t, Y = r sin t, r = sin u: the Hertz weight √(1 − r²) r dr = sin u cos²u du is
+/// smooth. Gauss–Legendre in u, trapezoid in t. Returns (Q_x, Q_y, M_z, D, H).
+fn brute_force(inp: FullSlipInput, nu: usize, nt: usize) -> (f64, f64, f64, f64, [[f64; 3]; 3]) {
+    let (a, b) = (inp.semi_axis_x_m, inp.semi_axis_y_m);
+    let p0 = 3.0 * inp.load_n / (2.0 * PI * a * b);
+    let mu = inp.friction;
+    let gl = GaussLegendre::new(nu).unwrap();
+    let (mut qx, mut qy, mut mz, mut d) = (0.0, 0.0, 0.0, 0.0);
+    let mut h = [[0.0; 3]; 3];
+    for (tu, wu) in gl.nodes().iter().zip(gl.weights()) {
+        let u = 0.25 * PI * (tu + 1.0);
+        let wu = wu * 0.25 * PI;
+        let (su, cu) = u.sin_cos();
+        let r = su;
+        let radial = wu * su * cu * cu; // √(1 − r²) r dr
+        for k in 0..nt {
+            let t = 2.0 * PI * (k as f64 + 0.5) / nt as f64;
+            let w = radial * 2.0 * PI / nt as f64 * p0 * a * b; // p dA
+            let x = a * r * t.cos();
+            let y = b * r * t.sin();
+            let sx = inp.creepage_x - inp.spin_per_m * y;
+            let sy = inp.creepage_y + inp.spin_per_m * x;
+            let s = sx.hypot(sy);
+            qx -= mu * w * sx / s;
+            qy -= mu * w * sy / s;
+            mz -= mu * w * (x * sy - y * sx) / s;
+            d += mu * w * s;
+            // H_ij = −μ∬ p/|s| (n·g_i)(n·g_j), n ⊥ s.
+            let (nx, ny) = (-sy / s, sx / s);
+            let g = [nx, ny, -nx * y + ny * x];
+            for i in 0..3 {
+                for j in 0..3 {
+                    h[i][j] -= mu * w / s * g[i] * g[j];
+                }
+            }
+        }
+    }
+    (qx, qy, mz, d, h)
+}
+
+#[test]
+fn brute_force_pole_well_outside() {
+    for kappa in [1u8, 2] {
+        let inp = reference_input(kappa, 1.0, -1.0);
+        let fs = law(inp);
+        let (qx, qy, mz, d, h) = brute_force(inp, 200, 800);
+        let eq = rel(qx, fs.force_x_n())
+            .max(rel(qy, fs.force_y_n()))
+            .max(rel(mz, fs.moment_z_nm()))
+            .max(rel(d, fs.dissipation_n()));
+        let eh = tangent_diff(&h, &fs.tangent(), inp.semi_axis_y_m);
+        println!("brute force (200×800) vs ray quadrature, κH={kappa}: forces {eq:.1e}, tangent {eh:.1e}");
+        assert!(eq < 1e-6 && eh < 1e-6, "{eq} {eh}");
+    }
+}
+
+#[test]
+fn brute_force_pure_spin_pole_at_centre() {
+    // ξ = 0: |s| = |ξs| |r| is smooth in polar coordinates about the centre, so the brute
+    // force is spectrally accurate here too.
+    let (a, b) = axes(1);
+    let inp = input(a, b, P0, MU, 0.0, 0.0, -spin());
+    let fs = law(inp);
+    assert_eq!(fs.pole_location(), PoleLocation::Inside);
+    assert!(fs.force_x_n().abs() < 1e-9 * MU * P0);
+    assert!(fs.force_y_n().abs() < 1e-9 * MU * P0);
+    let (_, _, mz, d, h) = brute_force(inp, 100, 800);
+    assert!(
+        rel(mz, fs.moment_z_nm()) < 1e-8,
+        "{mz} {}",
+        fs.moment_z_nm()
+    );
+    assert!(rel(d, fs.dissipation_n()) < 1e-8);
+    // Only the spin-spin entry is smooth for the brute force (the others have 1/|r|). It is
+    // zero: M_z = −sgn(ξs) μ∬p|r| dA does not depend on |ξs| (Euler: H·(0, 0, ξs) = 0).
+    let scale = MU * P0 * b / spin();
+    assert!(h[2][2].abs() < 1e-12 * scale && fs.tangent()[2][2].abs() < 1e-12 * scale);
+    // ξs < 0 gives M_z > 0.
+    assert!(fs.moment_z_nm() > 0.0);
+}
+
+/// Semi-independent check for a pole inside: rays from the pole at uniform physical-plane
+/// scaled angle Φ (no ψ map), radial integrals by Gauss–Legendre in t (R = m + h sin t)
+/// instead of the closed forms.
+fn ray_numeric(inp: FullSlipInput, nphi: usize, nt: usize) -> (f64, f64, f64) {
+    let (a, b) = (inp.semi_axis_x_m, inp.semi_axis_y_m);
+    let (xs, mu) = (inp.spin_per_m, inp.friction);
+    let p0 = 3.0 * inp.load_n / (2.0 * PI * a * b);
+    let (px, py) = (-inp.creepage_y / xs / a, inp.creepage_x / xs / b);
+    let gl = GaussLegendre::new(nt).unwrap();
+    let (mut qx, mut qy, mut mz) = (0.0, 0.0, 0.0);
+    for k in 0..nphi {
+        let phi = 2.0 * PI * (k as f64 + 0.5) / nphi as f64;
+        let (s, c) = phi.sin_cos();
+        let m = -(px * c + py * s);
+        let h = (m * m + 1.0 - px * px - py * py).sqrt();
+        let t0 = (-m / h).asin();
+        let l = (a * a * c * c + b * b * s * s).sqrt();
+        let (dirx, diry) = (xs.signum() * -b * s / l, xs.signum() * a * c / l);
+        for (tt, wt) in gl.nodes().iter().zip(gl.weights()) {
+            let t = t0 + (0.5 * PI - t0) * 0.5 * (tt + 1.0);
+            let w = wt * 0.5 * (0.5 * PI - t0);
+            let rr = m + h * t.sin();
+            let pw = p0 * h * t.cos() * h * t.cos() * a * b * rr * w * 2.0 * PI / nphi as f64;
+            let x = a * (px + rr * c);
+            let y = b * (py + rr * s);
+            qx -= mu * pw * dirx;
+            qy -= mu * pw * diry;
+            mz -= mu * pw * (x * diry - y * dirx);
+        }
+    }
+    (qx, qy, mz)
+}
+
+#[test]
+fn semi_independent_check_pole_inside() {
+    let (a, b) = axes(1);
+    for inp in [
+        input(a, b, P0, MU, XI, -0.29e-3, spin()),
+        input(a, b, P0, MU, -0.5e-3, 0.3e-3, -spin()),
+        input(a, b, P0, MU, 3.0e-3, -0.1e-3, spin()),
+    ] {
+        let fs = law(inp);
+        assert_eq!(fs.pole_location(), PoleLocation::Inside);
+        let (qx, qy, mz) = ray_numeric(inp, 4000, 40);
+        let mu_p = MU * P0;
+        let e = ((qx - fs.force_x_n()).abs())
+            .max((qy - fs.force_y_n()).abs())
+            .max((mz - fs.moment_z_nm()).abs() / b)
+            / mu_p;
+        println!("pole inside: numeric-radial rays vs closed form {e:.1e}");
+        assert!(e < 1e-9, "{e}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Convergence with the number of rays.
+
+fn convergence_table(name: &str, inp: FullSlipInput) -> Vec<(usize, f64, f64)> {
+    let reference = FullSlip::with_rule(inp, RayRule::Fixed(2048)).unwrap();
+    let auto = law(inp);
+    let mut rows = Vec::new();
+    print!(
+        "{name} ({:?}, automatic {} rays):",
+        reference.pole_location(),
+        auto.rays_used()
+    );
+    for n in [8, 16, 24, 32, 48, 64, 96, 128, 192] {
+        let f = FullSlip::with_rule(inp, RayRule::Fixed(n)).unwrap();
+        let ef = force_diff(&f, &reference);
+        let eh = tangent_diff(&f.tangent(), &reference.tangent(), inp.semi_axis_y_m);
+        print!(" {n}:{ef:.0e}/{eh:.0e}");
+        rows.push((n, ef, eh));
+    }
+    println!();
+    let ef = force_diff(&auto, &reference);
+    let eh = tangent_diff(&auto.tangent(), &reference.tangent(), inp.semi_axis_y_m);
+    assert!(
+        ef < 1e-13 && eh < 1e-12,
+        "{name}: automatic rule {ef:.1e} {eh:.1e}"
+    );
+    rows
+}
+
+#[test]
+fn convergence_with_number_of_rays() {
+    let (a, b) = axes(1);
+    let xs = spin();
+    let cases = [
+        ("pole outside, reference", reference_input(1, 1.0, -1.0)),
+        (
+            "pole inside, ξy0 = −0.29e-3",
+            input(a, b, P0, MU, XI, -0.29e-3, xs),
+        ),
+        (
+            "pole inside, |P| = 0.999",
+            input(a, b, P0, MU, 0.0, -0.999 * a * xs, xs),
+        ),
+        ("pole inside, |P| = 0.999 at 45°", {
+            let c = 0.999 / 2f64.sqrt();
+            input(a, b, P0, MU, c * b * xs, -c * a * xs, xs)
+        }),
+        (
+            "pole outside, |P| = 1.001",
+            input(a, b, P0, MU, 0.0, -1.001 * a * xs, xs),
+        ),
+        (
+            "pole outside, |P| = 1.001 along y",
+            input(a, b, P0, MU, 1.001 * b * xs, 0.0, xs),
+        ),
+        (
+            "pole far outside, |P| = 1e4",
+            input(a, b, P0, MU, 1e4 * b * xs, 1e4 * a * xs, xs),
+        ),
+    ];
+    for (name, inp) in cases {
+        let rows = convergence_table(name, inp);
+        // Errors fall by orders of magnitude from 8 to 96 rays and reach roundoff.
+        let (_, e8, h8) = rows[0];
+        let (_, e96, h96) = rows[6];
+        assert!(e96 < 1e-11 && h96 < 1e-11, "{name}: {e96:.1e} {h96:.1e}");
+        assert!(e96 < 1e-6 * e8.max(1e-9) || e8 < 1e-9, "{name}");
+        assert!(h96 < 1e-6 * h8.max(1e-9) || h8 < 1e-9, "{name}");
+    }
+    // A flatter ellipse (a/b = 0.02) needs more rays; the automatic rule follows.
+    let (a2, b2) = (0.6e-3, 30e-3);
+    let n_in = automatic_ray_count(a2, b2, 0.5, 0.0);
+    let n_ref = automatic_ray_count(a, b, 0.5, 0.0);
+    assert!(n_in > n_ref);
+    convergence_table(
+        "a/b = 0.02, pole inside",
+        input(a2, b2, P0, MU, XI, -0.3 * a2 * xs, xs),
+    );
+    convergence_table(
+        "a/b = 0.02, pole outside",
+        input(a2, b2, P0, MU, XI, -XI, xs),
+    );
+}
+
+#[test]
+fn continuity_across_the_patch_edge() {
+    // The two quadratures meet at |P| = 1: results are continuous to roundoff.
+    let (a, b) = axes(1);
+    let xs = spin();
+    for th in [0.0f64, 0.4, 1.0, PI / 2.0] {
+        let at = |r: f64| {
+            let (px, py) = (r * th.cos(), r * th.sin());
+            law(input(a, b, P0, MU, py * b * xs, -px * a * xs, xs))
+        };
+        let inside = at(1.0 - 1e-12);
+        let outside = at(1.0 + 1e-12);
+        assert_eq!(inside.pole_location(), PoleLocation::Inside);
+        assert_eq!(outside.pole_location(), PoleLocation::Outside);
+        let e = force_diff(&inside, &outside);
+        let eh = tangent_diff(&inside.tangent(), &outside.tangent(), b);
+        assert!(e < 1e-12 && eh < 1e-10, "θ = {th}: {e:.1e} {eh:.1e}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Degenerate creepages.
+
+#[test]
+fn pure_creepage_closed_form_and_limit() {
+    let (a, b) = axes(1);
+    let mu_p = MU * P0;
+    let (xx, xy): (f64, f64) = (1.2e-3, -0.7e-3);
+    let xi = xx.hypot(xy);
+    let f0 = law(input(a, b, P0, MU, xx, xy, 0.0));
+    assert_eq!(f0.pole_location(), PoleLocation::AtInfinity);
+    assert!(f0.pole_m().is_none());
+    assert!(rel(f0.force_x_n(), -mu_p * xx / xi) < 1e-15);
+    assert!(rel(f0.force_y_n(), -mu_p * xy / xi) < 1e-15);
+    assert!(f0.moment_z_nm().abs() < 1e-300);
+    assert!(rel(f0.dissipation_n(), mu_p * xi) < 1e-15);
+    // The ray quadrature approaches the closed form as ξs → 0.
+    for ratio in [1e-3, 1e-6, 1e-9, 1e-12] {
+        let xs = ratio * xi / b;
+        let f = law(input(a, b, P0, MU, xx, xy, xs));
+        assert_eq!(f.pole_location(), PoleLocation::Outside);
+        let h0 = f0.tangent();
+        let h = f.tangent();
+        // Q − Q(0) = O(ratio²); M_z = m ξs + O(ratio³).
+        let eq = (f.force_x_n() - f0.force_x_n())
+            .abs()
+            .max((f.force_y_n() - f0.force_y_n()).abs())
+            / mu_p;
+        assert!(eq < 10.0 * ratio * ratio + 1e-14, "ratio {ratio}: {eq:.1e}");
+        let mz_lin = h0[2][2] * xs;
+        let emz = (f.moment_z_nm() - mz_lin).abs();
+        assert!(
+            emz < 10.0 * ratio * ratio * mz_lin.abs() + 1e-15 * mu_p * b,
+            "ratio {ratio}: {emz:.1e}"
+        );
+        let eh = tangent_diff(&h, &h0, b);
+        assert!(eh < 10.0 * ratio + 1e-12, "ratio {ratio}: {eh:.1e}");
+    }
+    // Below the switch the closed form is used and gives M_z = m ξs.
+    let xs = 1e-16 * xi / b;
+    let f = law(input(a, b, P0, MU, xx, xy, xs));
+    assert_eq!(f.pole_location(), PoleLocation::AtInfinity);
+    assert!(rel(f.moment_z_nm(), f0.tangent()[2][2] * xs) < 1e-15);
+}
+
+#[test]
+fn full_sign_flip_reverses_forces() {
+    for inp in random_inputs(50, 5) {
+        let f = law(inp);
+        let mut neg = inp;
+        neg.creepage_x = -inp.creepage_x;
+        neg.creepage_y = -inp.creepage_y;
+        neg.spin_per_m = -inp.spin_per_m;
+        let g = law(neg);
+        let mu_p = inp.friction * inp.load_n;
+        let b = inp.semi_axis_y_m;
+        assert!((f.force_x_n() + g.force_x_n()).abs() < 1e-13 * mu_p);
+        assert!((f.force_y_n() + g.force_y_n()).abs() < 1e-13 * mu_p);
+        assert!((f.moment_z_nm() + g.moment_z_nm()).abs() < 1e-13 * mu_p * b);
+        assert!(rel(g.dissipation_n(), f.dissipation_n()) < 1e-13);
+        assert!(tangent_diff(&g.tangent(), &f.tangent(), b) < 1e-13);
+    }
+}
+
+#[test]
+fn invalid_inputs_are_errors() {
+    let good = reference_input(1, 1.0, -1.0);
+    let bad_values = [0.0, -1.0, f64::NAN, f64::INFINITY];
+    for v in bad_values {
+        for k in 0..4 {
+            let mut inp = good;
+            match k {
+                0 => inp.semi_axis_x_m = v,
+                1 => inp.semi_axis_y_m = v,
+                2 => inp.load_n = v,
+                _ => inp.friction = v,
+            }
+            assert!(
+                matches!(FullSlip::new(inp), Err(Error::InvalidParameter { .. })),
+                "{inp:?}"
+            );
+        }
+    }
+    for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for k in 0..3 {
+            let mut inp = good;
+            match k {
+                0 => inp.creepage_x = v,
+                1 => inp.creepage_y = v,
+                _ => inp.spin_per_m = v,
+            }
+            assert!(FullSlip::new(inp).is_err(), "{inp:?}");
+        }
+    }
+    let mut zero = good;
+    zero.creepage_x = 0.0;
+    zero.creepage_y = 0.0;
+    zero.spin_per_m = 0.0;
+    assert!(FullSlip::new(zero).is_err());
+    assert!(FullSlip::with_rule(good, RayRule::Fixed(0)).is_err());
+    let fs = law(good);
+    assert!(fs.steady_forces(-1.0).is_err());
+    assert!(fs.steady_forces(f64::NAN).is_err());
+    assert!(fs.steady_forces(0.0).is_ok());
+}
+
+#[test]
+fn pole_position_and_location() {
+    let fs = law(reference_input(1, 1.0, -1.0));
+    let (xp, yp) = fs.pole_m().unwrap();
+    // contact.md §4.1(iv): x_p = ∓9.4 mm at the reference point.
+    assert!(rel(xp, 9.40e-3) < 0.01 && rel(yp, 9.40e-3) < 0.01);
+    let (a, b) = axes(1);
+    let inside = law(input(a, b, P0, MU, XI, -0.29e-3, spin()));
+    assert_eq!(inside.pole_location(), PoleLocation::Inside);
+    let (xp, yp) = inside.pole_m().unwrap();
+    assert!((xp / a).powi(2) + (yp / b).powi(2) < 1.0);
+}
+
+/// Calibration sweep of the automatic ray rule (`docs/model/full_slip.md` §5): five ellipse
+/// ratios × 20 pole radii (0 … 1e6, including 1 ± 1e-8) × 10 directions, each against a
+/// 4096-ray reference. Slow in debug builds; run with
+/// `cargo test --release -p wheelrail --test contact_full_slip -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn automatic_rule_sweep() {
+    let xs = 0.1542;
+    let mut worst = (0.0f64, 0.0f64);
+    let mut count = 0;
+    for (a, b) in [
+        (2.870e-3, 23.08e-3),
+        (5e-3, 5e-3),
+        (20e-3, 4e-3),
+        (0.6e-3, 30e-3),
+        (2.513e-3, 30.33e-3),
+    ] {
+        for r in [
+            0.0,
+            0.3,
+            0.6,
+            0.9,
+            0.99,
+            0.9999,
+            1.0 - 1e-8,
+            1.0,
+            1.0 + 1e-8,
+            1.0001,
+            1.01,
+            1.1,
+            1.3,
+            1.5,
+            2.0,
+            3.0,
+            5.0,
+            10.0,
+            100.0,
+            1e6,
+        ] {
+            for th in [0.0f64, 0.1, 0.3, 0.785, 1.2, 1.5, PI / 2.0, 2.0, 3.0, 4.0] {
+                if r == 0.0 && th > 0.0 {
+                    continue;
+                }
+                let (px, py) = (r * th.cos(), r * th.sin());
+                let inp = input(a, b, P0, MU, py * xs * b, -px * xs * a, xs);
+                let reference = FullSlip::with_rule(inp, RayRule::Fixed(4096)).unwrap();
+                let auto = law(inp);
+                let ef = force_diff(&auto, &reference);
+                let eh = tangent_diff(&auto.tangent(), &reference.tangent(), b);
+                worst = (worst.0.max(ef), worst.1.max(eh));
+                count += 1;
+                assert!(
+                    ef < 2e-13 && eh < 2e-13,
+                    "a={a} b={b} |P|={r} θ={th}: {ef:.1e} {eh:.1e} ({} rays)",
+                    auto.rays_used()
+                );
+            }
+        }
+    }
+    println!(
+        "automatic rule over {count} cases: worst force error {:.1e}, tangent {:.1e}",
+        worst.0, worst.1
+    );
+}
