@@ -526,7 +526,7 @@ impl FullSlip {
     /// Rows Q_x (N), Q_y (N), M_z (N m); columns ξx (–), ξy (–), ξs (1/m); units
     /// [[N, N, N m], [N, N, N m], [N m, N m, N m²]]. Symmetric (H = −∇²D) and
     /// H·(ξx0, ξy0, ξs0)ᵀ = 0 (`docs/model/contact.md` §4.1). In the notation of §4.2:
-    /// S = H[0..2][0..2], s = H[0..2][2], m = H[2][2].
+    /// `S = H[0..2][0..2]`, `s = H[0..2][2]`, `m = H[2][2]`.
     pub fn tangent(&self) -> [[f64; 3]; 3] {
         self.tangent
     }
