@@ -42,7 +42,7 @@ use crate::numerics::gauss::GaussLegendre;
 use crate::params::LoadTerm;
 
 /// Fewest ray angles the automatic rule uses (Gauss points or trapezoid rays).
-pub const MIN_AUTOMATIC_RAYS: usize = 24;
+pub const MIN_AUTOMATIC_RAYS: usize = 32;
 
 /// Most ray angles the automatic rule uses (reached only for a/b or b/a below ~1e-4).
 pub const MAX_AUTOMATIC_RAYS: usize = 4096;
@@ -151,14 +151,14 @@ pub fn automatic_ray_count(
     let (a, b) = (semi_axis_x_m, semi_axis_y_m);
     let g = (a / b).min(b / a);
     let w = g.sqrt().atanh();
-    let want = if scaled_pole_x.hypot(scaled_pole_y) < 1.0 {
+    let want = if scaled_pole_x * scaled_pole_x + scaled_pole_y * scaled_pole_y < 1.0 {
         48.0 / w
     } else {
         let cone = Cone::new((a / b).sqrt(), scaled_pole_x, scaled_pole_y);
         20.0 * cone.half_width() / w
     };
-    if !(want < MAX_AUTOMATIC_RAYS as f64) {
-        // Also catches NaN (degenerate input, never produced by validated inputs).
+    // NaN (degenerate input, never produced by validated inputs) also takes the cap.
+    if want.is_nan() || want >= MAX_AUTOMATIC_RAYS as f64 {
         return MAX_AUTOMATIC_RAYS;
     }
     let n = (want.ceil() as usize).max(MIN_AUTOMATIC_RAYS);
@@ -414,13 +414,13 @@ impl FullSlip {
         let f = 1.5 * mu_p / PI;
         let sigma = xs.signum();
         let g = f / xs.abs();
-        let mut tangent = [[0.0; 3]; 3];
-        for i in 0..3 {
-            for j in i..3 {
-                tangent[i][j] = -g * sums.h[i][j];
-                tangent[j][i] = tangent[i][j];
-            }
-        }
+        // Only the upper triangle was summed; mirror it (H symmetric by construction).
+        let h = &sums.h;
+        let tangent = [
+            [-g * h[0][0], -g * h[0][1], -g * h[0][2]],
+            [-g * h[0][1], -g * h[1][1], -g * h[1][2]],
+            [-g * h[0][2], -g * h[1][2], -g * h[2][2]],
+        ];
         let out = FullSlip {
             input,
             pole,
@@ -526,7 +526,7 @@ impl FullSlip {
     /// Rows Q_x (N), Q_y (N), M_z (N m); columns ξx (–), ξy (–), ξs (1/m); units
     /// [[N, N, N m], [N, N, N m], [N m, N m, N m²]]. Symmetric (H = −∇²D) and
     /// H·(ξx0, ξy0, ξs0)ᵀ = 0 (`docs/model/contact.md` §4.1). In the notation of §4.2:
-    /// S = H[0..2][0..2], s = H[0..2][2], m = H[2][2].
+    /// `S = H[0..2][0..2]`, `s = H[0..2][2]`, `m = H[2][2]`.
     pub fn tangent(&self) -> [[f64; 3]; 3] {
         self.tangent
     }
