@@ -4,7 +4,7 @@
 //!   validated [`wheelrail::Model`];
 //! - [`deck`]: layered sources (reference state → preset → file → `--set`), parsing with
 //!   spans, validation with pointed errors;
-//! - [`write`]: atomic file output (write, then rename) and table helpers.
+//! - [`write`](mod@write): atomic file output (write, then rename) and table helpers.
 #![deny(missing_docs)]
 
 pub mod deck;

@@ -31,7 +31,7 @@ pub fn load_deck(args: &DeckArgs) -> Result<Deck, CliError> {
 /// Frequency-grid arguments shared by the frequency-domain commands.
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct FreqArgs {
-    /// Frequency grid START:STOP:N in Hz (default: the deck's [frequency] table).
+    /// Frequency grid START:STOP:N in Hz (default: the deck's `[frequency]` table).
     #[arg(long, value_name = "START:STOP:N")]
     pub freq: Option<String>,
     /// Linear spacing instead of logarithmic.

@@ -67,8 +67,7 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
     let track = Track::new(model)?;
     let mut d = Series::new();
     let mut r = Series::new();
-    let steady;
-    match which {
+    let steady = match which {
         ContactModel::TwoPoint => {
             let case = TwoPointCase::new(model)?;
             let rp = &model.ripple;
@@ -104,7 +103,7 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
                 }
             }
             let pts = &case.contact.points;
-            steady = json!({
+            json!({
                 "a": {"y_m": pts[0].y_m, "xi_x0": pts[0].law.creepages.longitudinal,
                       "qx0_n": pts[0].law.steady.qx0_n, "qy0_n": pts[0].law.steady.qy0_n, "w0_w": pts[0].law.steady.w0_w,
                       "hertz_stiffness_n_per_m": pts[0].law.hertz.stiffness_n_per_m},
@@ -114,7 +113,7 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
                 "w0_w": pts[0].law.steady.w0_w + pts[1].law.steady.w0_w,
                 "delta_a_m": case.point_inputs(Complex64::new(rp.displacement_m, 0.0), Complex64::new(rp.rotation_rad, 0.0))[0].re,
                 "delta_b_m": case.point_inputs(Complex64::new(rp.displacement_m, 0.0), Complex64::new(rp.rotation_rad, 0.0))[1].re,
-            });
+            })
         }
         _ => {
             let case = SinglePointCase::new(model, which)?;
@@ -155,7 +154,7 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
                     push(s, "w_w", o.w_w);
                 }
             }
-            steady = json!({
+            json!({
                 "qx0_n": case.steady.qx0_n,
                 "qy0_n": case.steady.qy0_n,
                 "mz0_nm": case.steady.mz0_nm,
@@ -164,9 +163,9 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
                 "b_m": case.hertz.b_m,
                 "hertz_stiffness_n_per_m": case.hertz.stiffness_n_per_m,
                 "spin_per_m": case.geometry.spin_per_m,
-            });
+            })
         }
-    }
+    };
     Ok(ResponseSet {
         freqs: freqs.to_vec(),
         displacement: d,

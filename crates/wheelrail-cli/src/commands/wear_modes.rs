@@ -21,11 +21,14 @@ pub struct WearModesCmd {
     json: bool,
 }
 
+/// A 2×2 wear matrix P_ij (W/m).
+pub type WearMatrix = [[Complex64; 2]; 2];
+
 /// Wear matrices and tracked modes over `freqs`.
 pub fn compute(
     model: &Model,
     freqs: &[f64],
-) -> Result<(Vec<[[Complex64; 2]; 2]>, Vec<WearModes>), CliError> {
+) -> Result<(Vec<WearMatrix>, Vec<WearModes>), CliError> {
     let track = Track::new(model)?;
     let case = TwoPointCase::new(model)?;
     let mut ps = Vec::with_capacity(freqs.len());

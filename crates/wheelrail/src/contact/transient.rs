@@ -151,6 +151,10 @@ pub fn brush_factors(kappa: f64) -> Result<(Complex64, Complex64)> {
             allowed: "finite".to_string(),
         });
     }
+    if kappa == 0.0 {
+        // the steady limit, exactly (R0(0) = R1(0) = 1)
+        return Ok((Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0)));
+    }
     if (0.0..=CHEB_KAPPA_MAX).contains(&kappa) {
         return Ok(chebyshev().eval(kappa));
     }
