@@ -209,14 +209,21 @@ impl Canvas for Svg {
             self.out,
             "<g class=\"{class}\" shape-rendering=\"crispEdges\">"
         );
+        // cells overlap their right and lower neighbours by 0.3 px so that
+        // renderers anti-aliasing every edge (PDF viewers) show no seams
+        let (x_end, y_end) = cells.iter().fold((f64::MIN, f64::MIN), |(x, y), (r, _)| {
+            (x.max(r.x1), y.max(r.y1))
+        });
         for (r, c) in cells {
+            let w = r.w() + if r.x1 < x_end - 0.01 { 0.3 } else { 0.0 };
+            let h = r.h() + if r.y1 < y_end - 0.01 { 0.3 } else { 0.0 };
             let _ = writeln!(
                 self.out,
                 "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>",
                 num(r.x0),
                 num(r.y0),
-                num(r.w()),
-                num(r.h()),
+                num(w),
+                num(h),
                 c.hex()
             );
         }

@@ -57,8 +57,10 @@ impl Script {
     }
 }
 
-/// Splits label markup into runs: `_x` / `_{xy}` subscript, `^x` / `^{xy}`
-/// superscript, `\_` `\^` `\\` literal. Unbalanced braces run to the end.
+/// Splits label markup into runs: `_x0` / `_{x 0}` subscript, `^2` / `^{-1}`
+/// superscript (without braces the script is the run of ASCII letters and
+/// digits that follows: `H_33`, `ξ_x0`), `\_` `\^` `\\` literal. A `_` or `^`
+/// followed by anything else is literal; an unclosed brace runs to the end.
 pub(crate) fn runs(s: &str) -> Vec<(Script, String)> {
     let mut out: Vec<(Script, String)> = Vec::new();
     let push = |script: Script, c: char, out: &mut Vec<(Script, String)>| match out.last_mut() {
@@ -75,8 +77,9 @@ pub(crate) fn runs(s: &str) -> Vec<(Script, String)> {
             }
             '_' | '^' => {
                 let script = if c == '_' { Script::Sub } else { Script::Sup };
-                match it.next() {
+                match it.peek().copied() {
                     Some('{') => {
+                        it.next();
                         for n in it.by_ref() {
                             if n == '}' {
                                 break;
@@ -84,8 +87,16 @@ pub(crate) fn runs(s: &str) -> Vec<(Script, String)> {
                             push(script, n, &mut out);
                         }
                     }
-                    Some(n) => push(script, n, &mut out),
-                    None => push(Script::Normal, c, &mut out),
+                    Some(n) if n.is_ascii_alphanumeric() => {
+                        while let Some(&n) = it.peek() {
+                            if !n.is_ascii_alphanumeric() {
+                                break;
+                            }
+                            push(script, n, &mut out);
+                            it.next();
+                        }
+                    }
+                    _ => push(Script::Normal, c, &mut out),
                 }
             }
             c => push(Script::Normal, c, &mut out),
@@ -165,9 +176,29 @@ mod tests {
                 (Normal, " (N)".into())
             ]
         );
-        assert_eq!(r("ξ_{x0}"), vec![(Normal, "ξ".into()), (Sub, "x0".into())]);
-        assert_eq!(r("m^2"), vec![(Normal, "m".into()), (Sup, "2".into())]);
-        assert_eq!(r("a\\_b_"), vec![(Normal, "a_b_".into())]);
+        assert_eq!(
+            r("ξ_{x 0}"),
+            vec![(Normal, "ξ".into()), (Sub, "x 0".into())]
+        );
+        assert_eq!(
+            r("H_33/H_22"),
+            vec![
+                (Normal, "H".into()),
+                (Sub, "33".into()),
+                (Normal, "/H".into()),
+                (Sub, "22".into())
+            ]
+        );
+        assert_eq!(
+            r("m^2 s^{-1}"),
+            vec![
+                (Normal, "m".into()),
+                (Sup, "2".into()),
+                (Normal, " s".into()),
+                (Sup, "-1".into())
+            ]
+        );
+        assert_eq!(r("a\\_b_ c_"), vec![(Normal, "a_b_ c_".into())]);
         assert!(text_width("Q_x", 20.0).unwrap() < plain_width("Qx", 20.0).unwrap());
     }
 

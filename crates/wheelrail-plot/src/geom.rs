@@ -72,9 +72,15 @@ fn clip_params(a: Pt, b: Pt, r: &Rect) -> Option<(f64, f64)> {
 pub(crate) fn clip_polyline(pts: &[Pt], r: &Rect) -> Vec<Vec<Pt>> {
     let mut runs: Vec<Vec<Pt>> = Vec::new();
     let mut cur: Vec<Pt> = Vec::new();
+    let finite = |p: Pt| p.0.is_finite() && p.1.is_finite();
     for w in pts.windows(2) {
         let (a, b) = (w[0], w[1]);
-        match clip_params(a, b, r) {
+        let clipped = if finite(a) && finite(b) {
+            clip_params(a, b, r)
+        } else {
+            None
+        };
+        match clipped {
             Some((t0, t1)) => {
                 let p = (a.0 + t0 * (b.0 - a.0), a.1 + t0 * (b.1 - a.1));
                 let q = (a.0 + t1 * (b.0 - a.0), a.1 + t1 * (b.1 - a.1));

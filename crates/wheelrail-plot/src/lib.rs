@@ -16,6 +16,24 @@
 //! Text is set in DejaVu Sans, embedded in the crate (see
 //! `fonts/LICENSE-DejaVu.txt`), so PNG rendering needs no system font.
 //!
+//! # Labels
+//!
+//! Titles, axis labels and legend entries accept a little markup for the
+//! paper's symbols: `_` starts a subscript and `^` a superscript, taking
+//! either the following run of ASCII letters and digits (`Q′_x`, `H_33`,
+//! `ξ_x0`, `m^2`) or a braced group (`s^{-1}`, `W_{A+B}`); `\_`, `\^` and
+//! `\\` are literal (`"\\_"` in a Rust string). Other Unicode passes
+//! through (`ϕ`, `θ/K`, `°`).
+//! Tick labels follow [`ticks`]: typographic minus `−`, `1k`/`2k`, `10⁻⁹`.
+//!
+//! # Layout
+//!
+//! Plot areas are aligned across each grid row and column (stacked amplitude
+//! and phase panels share their edges). The base font size scales with the
+//! grid cell unless set with [`Figure::with_font_size`]; line widths follow
+//! it. Log axes get 1-2-5 ticks (20, 50, 100, 200, 500, 1k, 2k Hz) or decades
+//! when space is short; minor ticks and gridlines mark 2…9.
+//!
 //! ```
 //! use wheelrail_plot::{Axis, Figure, LineStyle, Panel, Series};
 //!
@@ -25,7 +43,7 @@
 //! let ph: Vec<f64> = f.iter().map(|f| -(f / 10.0) % 360.0 + 180.0).collect();
 //! let amplitude = Panel::new("(a) contact forces", Axis::log("frequency (Hz)"), Axis::log("amplitude (N)"))
 //!     .with_series(Series::new("P′", f.clone(), p))
-//!     .with_series(Series::new("Q′ₓ", f.clone(), q).with_style(LineStyle::Dashed));
+//!     .with_series(Series::new("Q′_x", f.clone(), q).with_style(LineStyle::Dashed));
 //! let phase = Panel::phase("", Axis::log("frequency (Hz)"), "phase (°)")
 //!     .with_series(Series::new("P′", f.clone(), ph));
 //! let fig = Figure::new("Fig. 1", (1200, 900)).with_grid(2, 1).with_plot(amplitude).with_plot(phase);
@@ -174,7 +192,8 @@ impl LineStyle {
 /// One curve: `y` against `x`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
-    /// Legend text; an empty label keeps the series out of the legend.
+    /// Legend text (see [Labels](crate#labels)); an empty label keeps the
+    /// series out of the legend.
     pub label: String,
     /// Abscissae.
     pub x: Vec<f64>,
@@ -215,7 +234,8 @@ impl Series {
 /// One axis of a plot.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Axis {
-    /// Label with units, e.g. `"frequency (Hz)"`, `"|P′| (N)"`. If tick
+    /// Label with units, e.g. `"frequency (Hz)"`, `"|P′| (N)"` (markup: see
+    /// [Labels](crate#labels)). If tick
     /// labels need a common factor 10ⁿ it is put into the parentheses:
     /// `"rθ (10⁻³ m)"`.
     pub label: String,
@@ -264,8 +284,10 @@ impl Axis {
 /// Where a panel's legend goes (inside the plot area).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Legend {
-    /// The corner covering the fewest data points (ties: top right, top
-    /// left, bottom right, bottom left).
+    /// Inside the plot area where it covers the fewest data points: the four
+    /// corners, then the middles of the four sides (ties go to the earlier
+    /// of top right, top left, bottom right, bottom left, top, bottom,
+    /// right, left).
     #[default]
     Auto,
     /// Top left corner.
@@ -276,6 +298,9 @@ pub enum Legend {
     BottomLeft,
     /// Bottom right corner.
     BottomRight,
+    /// Outside, to the right of the plot area (the plot narrows to make
+    /// room).
+    Outside,
     /// No legend.
     Hidden,
 }

@@ -167,10 +167,14 @@ fn pad_range(lo: f64, hi: f64, log: bool, f: f64) -> (f64, f64) {
     if log {
         let (a, b) = (lo.log10(), hi.log10());
         let d = (b - a) * f;
-        (10f64.powf(a - d), 10f64.powf(b + d))
+        // stay within the normal doubles
+        (
+            10f64.powf((a - d).max(-307.0)),
+            10f64.powf((b + d).min(308.0)),
+        )
     } else {
         let d = (hi - lo) * f;
-        (lo - d, hi + d)
+        ((lo - d).max(f64::MIN), (hi + d).min(f64::MAX))
     }
 }
 
@@ -182,6 +186,20 @@ fn make_ax(a: &Axis, lo: f64, hi: f64) -> Ax {
         label: a.label.clone(),
         ticks: a.ticks.clone(),
     }
+}
+
+/// An axis over `[lo, hi]`, refused if that span cannot be drawn (values
+/// near ±f64::MAX on a linear axis make it infinite).
+fn checked_ax(plot: usize, name: &str, a: &Axis, lo: f64, hi: f64) -> Result<Ax> {
+    let ax = make_ax(a, lo, hi);
+    let span = ax.t(hi) - ax.t(lo);
+    if !(span.is_finite() && span > 0.0) {
+        return Err(axis_error(
+            plot,
+            format!("{name} axis: data range ({lo:e}, {hi:e}) is too wide to draw"),
+        ));
+    }
+    Ok(ax)
 }
 
 fn series_stroke(style: LineStyle, color: Color, m: &Metrics) -> Stroke {
@@ -236,6 +254,10 @@ fn prep_lines<'a>(plot: usize, p: &'a Panel, m: &Metrics) -> Result<Prep<'a>> {
         if !cur.is_empty() {
             runs.push(cur);
         }
+        // an isolated point is drawn as a dot (a zero-length round-capped line)
+        for r in runs.iter_mut().filter(|r| r.len() == 1) {
+            r.push(r[0]);
+        }
         if !any {
             return Err(Error::EmptySeries {
                 plot,
@@ -263,8 +285,8 @@ fn prep_lines<'a>(plot: usize, p: &'a Panel, m: &Metrics) -> Result<Prep<'a>> {
     });
     Ok(Prep {
         title: &p.title,
-        x: make_ax(&p.x_axis, xlo, xhi),
-        y: make_ax(&p.y_axis, ylo, yhi),
+        x: checked_ax(plot, "x", &p.x_axis, xlo, xhi)?,
+        y: checked_ax(plot, "y", &p.y_axis, ylo, yhi)?,
         body: Body::Lines {
             lines,
             legend: p.legend,
@@ -327,8 +349,8 @@ fn prep_map(plot: usize, s: &Surface) -> Result<Prep<'_>> {
     let (ylo, yhi) = yr.unwrap_or((s.y[0], s.y[s.y.len() - 1]));
     Ok(Prep {
         title: &s.title,
-        x: make_ax(&s.x_axis, xlo, xhi),
-        y: make_ax(&s.y_axis, ylo, yhi),
+        x: checked_ax(plot, "x", &s.x_axis, xlo, xhi)?,
+        y: checked_ax(plot, "y", &s.y_axis, ylo, yhi)?,
         body: Body::Map { s, limit },
     })
 }
@@ -407,7 +429,7 @@ fn axis_ticks(ax: &Ax, len: f64, horizontal: bool, m: &Metrics) -> Result<Ticks>
         let mut c = ticks::log_tick_candidates(ax.lo, ax.hi);
         // 2×10⁻⁹, 5×10⁻⁹ … are busy: with power labels prefer plain decades
         // when there are at least three of them
-        let decades = ticks::log_ticks(ax.lo, ax.hi, &[1.0], 1);
+        let decades = ticks::log_ticks(ax.lo, ax.hi, &[1], 1);
         if c.len() > 1
             && decades.len() >= 3
             && c[1] == decades
@@ -553,7 +575,14 @@ pub(crate) fn render(fig: &Figure, c: &mut dyn Canvas) -> Result<()> {
         };
         let left = m.pad + ylabel + max_width(&yt.labels, m.tick_em)? + 0.3 * m.em + m.tick_len;
         let (right, bt) = match &p.body {
-            Body::Lines { .. } => (m.pad + 0.9 * m.em, None),
+            Body::Lines { lines, legend } => {
+                let outside = match legend {
+                    Legend::Outside => legend_size(lines, *legend, &m)?
+                        .map_or(0.0, |(w, _)| w + LEGEND_OUTSIDE_GAP * m.em),
+                    _ => 0.0,
+                };
+                (m.pad + (0.9 * m.em).max(outside), None)
+            }
             Body::Map { s, limit } => {
                 let bar_ax = Ax {
                     lo: -limit,
@@ -786,6 +815,26 @@ fn draw_axes(c: &mut dyn Canvas, p: &Prep, f: &Frame, m: &Metrics) -> Result<()>
     Ok(())
 }
 
+/// Legend box size `(w, h)` for the labelled lines, or `None` if there is
+/// nothing to show.
+fn legend_size(lines: &[Line], legend: Legend, m: &Metrics) -> Result<Option<(f64, f64)>> {
+    let n = lines.iter().filter(|l| !l.label.is_empty()).count();
+    if n == 0 || legend == Legend::Hidden {
+        return Ok(None);
+    }
+    let label_w = lines.iter().try_fold(0.0f64, |a, l| {
+        Ok::<_, Error>(a.max(font::text_width(&l.label, m.legend_em)?))
+    })?;
+    let w = 2.0 * LEGEND_INNER * m.em + LEGEND_SAMPLE * m.em + 0.4 * m.em + label_w;
+    let h = 2.0 * 0.3 * m.em + n as f64 * 1.3 * m.legend_em;
+    Ok(Some((w, h)))
+}
+
+const LEGEND_INNER: f64 = 0.45;
+const LEGEND_SAMPLE: f64 = 2.4;
+/// Gap between the plot area and an outside legend, in em.
+const LEGEND_OUTSIDE_GAP: f64 = 0.6;
+
 fn draw_legend(
     c: &mut dyn Canvas,
     lines: &[Line],
@@ -794,68 +843,71 @@ fn draw_legend(
     pr: &Rect,
     m: &Metrics,
 ) -> Result<()> {
-    let entries: Vec<usize> = (0..lines.len())
-        .filter(|&k| !lines[k].label.is_empty())
-        .collect();
-    if entries.is_empty() || legend == Legend::Hidden {
+    let Some((bw, bh)) = legend_size(lines, legend, m)? else {
         return Ok(());
-    }
-    let row = 1.3 * m.legend_em;
-    let inner = 0.45 * m.em;
-    let sample = 2.4 * m.em;
-    let label_w = entries.iter().try_fold(0.0f64, |a, &k| {
-        Ok::<_, Error>(a.max(font::text_width(&lines[k].label, m.legend_em)?))
-    })?;
-    let bw = inner + sample + 0.4 * m.em + label_w + inner;
-    let bh = 2.0 * 0.3 * m.em + entries.len() as f64 * row;
+    };
     let inset = 0.4 * m.em;
-    let place = |pos: Legend| -> Rect {
-        let x = match pos {
-            Legend::TopLeft | Legend::BottomLeft => pr.x0 + inset,
+    // positions: (horizontal, vertical) with 0 = left/top, 1 = centre, 2 = right/bottom
+    let place = |(hx, vy): (u8, u8)| -> Rect {
+        let x = match hx {
+            0 => pr.x0 + inset,
+            1 => (pr.x0 + pr.x1 - bw) / 2.0,
             _ => pr.x1 - inset - bw,
         };
-        let y = match pos {
-            Legend::BottomLeft | Legend::BottomRight => pr.y1 - inset - bh,
-            _ => pr.y0 + inset,
+        let y = match vy {
+            0 => pr.y0 + inset,
+            1 => (pr.y0 + pr.y1 - bh) / 2.0,
+            _ => pr.y1 - inset - bh,
         };
         Rect::new(x, y, x + bw, y + bh)
     };
-    let order = [
-        Legend::TopRight,
-        Legend::TopLeft,
-        Legend::BottomRight,
-        Legend::BottomLeft,
-    ];
-    let pos = if legend == Legend::Auto {
-        // count data samples (every ≤ 4 px along the lines) under each box
-        let mut pts: Vec<Pt> = Vec::new();
-        for run in drawn.iter().flatten() {
-            for w in run.windows(2) {
-                let (a, b) = (w[0], w[1]);
-                let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
-                let n = (len / 4.0).ceil().max(1.0) as usize;
-                for k in 0..n {
-                    let t = k as f64 / n as f64;
-                    pts.push((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)));
+    let b = match legend {
+        Legend::TopLeft => place((0, 0)),
+        Legend::TopRight => place((2, 0)),
+        Legend::BottomLeft => place((0, 2)),
+        Legend::BottomRight => place((2, 2)),
+        Legend::Outside => {
+            let x = pr.x1 + LEGEND_OUTSIDE_GAP * m.em;
+            Rect::new(x, pr.y0, x + bw, pr.y0 + bh)
+        }
+        Legend::Auto | Legend::Hidden => {
+            // count data samples (every ≤ 4 px along the lines) under each box
+            let mut pts: Vec<Pt> = Vec::new();
+            for run in drawn.iter().flatten() {
+                for w in run.windows(2) {
+                    let (a, b) = (w[0], w[1]);
+                    let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+                    let n = (len / 4.0).ceil().max(1.0) as usize;
+                    for k in 0..n {
+                        let t = k as f64 / n as f64;
+                        pts.push((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)));
+                    }
+                }
+                if let Some(&p) = run.last() {
+                    pts.push(p);
                 }
             }
-            if let Some(&p) = run.last() {
-                pts.push(p);
+            let order = [
+                (2, 0),
+                (0, 0),
+                (2, 2),
+                (0, 2),
+                (1, 0),
+                (1, 2),
+                (2, 1),
+                (0, 1),
+            ];
+            let mut best = (usize::MAX, place(order[0]));
+            for pos in order {
+                let r = place(pos);
+                let count = pts.iter().filter(|&&p| r.contains(p, 0.3 * m.em)).count();
+                if count < best.0 {
+                    best = (count, r);
+                }
             }
+            best.1
         }
-        let mut best = (usize::MAX, Legend::TopRight);
-        for pos in order {
-            let r = place(pos);
-            let count = pts.iter().filter(|&&p| r.contains(p, 0.3 * m.em)).count();
-            if count < best.0 {
-                best = (count, pos);
-            }
-        }
-        best.1
-    } else {
-        legend
     };
-    let b = place(pos);
     c.rect(
         b,
         Some((Color::WHITE, 0.88)),
@@ -865,17 +917,15 @@ fn draw_legend(
             dash: Vec::new(),
         }),
     );
-    for (i, &k) in entries.iter().enumerate() {
+    let row = 1.3 * m.legend_em;
+    for (i, line) in lines.iter().filter(|l| !l.label.is_empty()).enumerate() {
         let yc = b.y0 + 0.3 * m.em + (i as f64 + 0.5) * row;
-        let x0 = b.x0 + inner;
-        c.polylines(
-            &[vec![(x0, yc), (x0 + sample, yc)]],
-            &lines[k].stroke,
-            "legend-sample",
-        );
+        let x0 = b.x0 + LEGEND_INNER * m.em;
+        let x1 = x0 + LEGEND_SAMPLE * m.em;
+        c.polylines(&[vec![(x0, yc), (x1, yc)]], &line.stroke, "legend-sample");
         c.text(
-            &lines[k].label,
-            x0 + sample + 0.4 * m.em,
+            &line.label,
+            x1 + 0.4 * m.em,
             yc + CAP * m.legend_em / 2.0,
             m.legend_em,
             Anchor::Start,

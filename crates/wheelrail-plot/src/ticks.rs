@@ -39,13 +39,12 @@ pub fn nice_step(span: f64, max_intervals: usize) -> f64 {
     scaled(m, e)
 }
 
-/// `m × 10ᵉ`, correctly rounded (so 3 × 0.2 is exactly the double 0.6).
+/// `m × 10ᵉ`, correctly rounded (so 3 × 0.2 is exactly the double 0.6 and
+/// 10³⁰⁷ the double nearest it): decimal parsing rounds once.
 fn scaled(m: i64, e: i32) -> f64 {
-    if e >= 0 {
-        m as f64 * pow10(e)
-    } else {
-        m as f64 / 10f64.powi(-e)
-    }
+    format!("{m}e{e}")
+        .parse()
+        .unwrap_or_else(|_| m as f64 * 10f64.powi(e))
 }
 
 /// Ticks at multiples of a 1-2-5 step inside `[lo, hi]`, at most about
@@ -55,10 +54,16 @@ pub fn linear_ticks(lo: f64, hi: f64, max_intervals: usize) -> Vec<f64> {
     if !(lo.is_finite() && hi.is_finite()) || hi < lo {
         return Vec::new();
     }
+    if !(hi - lo).is_finite() {
+        return Vec::new();
+    }
     let (m, e) = nice_step_parts(hi - lo, max_intervals);
     let step = scaled(m, e);
     let k0 = (lo / step - EPS).ceil() as i64;
     let k1 = (hi / step + EPS).floor() as i64;
+    if k1.saturating_sub(k0) > 10 * max_intervals.max(1) as i64 + 10 {
+        return Vec::new(); // cannot happen for a finite span; never loop for long
+    }
     (k0..=k1)
         .map(|k| if k == 0 { 0.0 } else { scaled(k * m, e) })
         .collect()
@@ -66,16 +71,12 @@ pub fn linear_ticks(lo: f64, hi: f64, max_intervals: usize) -> Vec<f64> {
 
 /// `10ᵉ` as accurately as f64 allows (`1e-9` is the double nearest 10⁻⁹).
 fn pow10(e: i32) -> f64 {
-    if e >= 0 {
-        10f64.powi(e)
-    } else {
-        1.0 / 10f64.powi(-e)
-    }
+    scaled(1, e)
 }
 
 /// Ticks `m × 10ᵉ` inside `[lo, hi]` (both > 0) for each mantissa `m` and each
 /// decade exponent `e` divisible by `stride`, in increasing order.
-pub fn log_ticks(lo: f64, hi: f64, mantissas: &[f64], stride: i32) -> Vec<f64> {
+pub fn log_ticks(lo: f64, hi: f64, mantissas: &[u8], stride: i32) -> Vec<f64> {
     if !(lo > 0.0 && hi >= lo && hi.is_finite()) {
         return Vec::new();
     }
@@ -88,11 +89,8 @@ pub fn log_ticks(lo: f64, hi: f64, mantissas: &[f64], stride: i32) -> Vec<f64> {
             continue;
         }
         for &m in mantissas {
-            let v = if e >= 0 {
-                m * pow10(e)
-            } else {
-                m / 10f64.powi(-e)
-            };
+            let m = i64::from(m);
+            let v = scaled(m, e);
             if v >= lo * (1.0 - EPS) && v <= hi * (1.0 + EPS) {
                 out.push(v);
             }
@@ -114,9 +112,9 @@ pub fn log_tick_candidates(lo: f64, hi: f64) -> Vec<Vec<f64>> {
             out.push(t);
         }
     };
-    push(log_ticks(lo, hi, &[1.0, 2.0, 5.0], 1), &mut out);
+    push(log_ticks(lo, hi, &[1, 2, 5], 1), &mut out);
     for stride in [1, 2, 3, 4, 5, 10, 20, 50, 100] {
-        push(log_ticks(lo, hi, &[1.0], stride), &mut out);
+        push(log_ticks(lo, hi, &[1], stride), &mut out);
     }
     if out.is_empty() {
         out.push(linear_ticks(lo, hi, 4));
@@ -132,9 +130,9 @@ pub fn log_minor_ticks(lo: f64, hi: f64, major: &[f64]) -> Vec<f64> {
     }
     let decades = (hi / lo).log10();
     let all = if decades <= 8.0 {
-        log_ticks(lo, hi, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0], 1)
+        log_ticks(lo, hi, &[1, 2, 3, 4, 5, 6, 7, 8, 9], 1)
     } else {
-        log_ticks(lo, hi, &[1.0], 1)
+        log_ticks(lo, hi, &[1], 1)
     };
     all.into_iter()
         .filter(|v| !major.iter().any(|m| (v / m - 1.0).abs() < 1e-6))
@@ -389,22 +387,22 @@ mod tests {
 
     #[test]
     fn log_decades_of_small_quantities_use_powers() {
-        let t = log_ticks(1e-11, 1e-7, &[1.0], 1);
+        let t = log_ticks(1e-11, 1e-7, &[1], 1);
         assert_eq!(t.len(), 5);
         assert_eq!(
             format_log(&t),
             strs(&["10⁻¹¹", "10⁻¹⁰", "10⁻⁹", "10⁻⁸", "10⁻⁷"])
         );
         // one axis never mixes plain and power labels
-        let t = log_ticks(1e-3, 1.0, &[1.0], 1);
+        let t = log_ticks(1e-3, 1.0, &[1], 1);
         assert_eq!(format_log(&t), strs(&["10⁻³", "10⁻²", "10⁻¹", "10⁰"]));
-        let t = log_ticks(0.01, 10.0, &[1.0], 1);
+        let t = log_ticks(0.01, 10.0, &[1], 1);
         assert_eq!(format_log(&t), strs(&["0.01", "0.1", "1", "10"]));
     }
 
     #[test]
     fn log_decade_values_are_exact() {
-        let t = log_ticks(1e-10, 1e-8, &[1.0], 1);
+        let t = log_ticks(1e-10, 1e-8, &[1], 1);
         assert_eq!(t, vec![1e-10, 1e-9, 1e-8]);
     }
 
@@ -427,6 +425,11 @@ mod tests {
         let t = linear_ticks(0.0, 8000.0, 5);
         assert_eq!(t, vec![0.0, 2000.0, 4000.0, 6000.0, 8000.0]);
         assert_eq!(format_linear(&t), (strs(&["0", "2k", "4k", "6k", "8k"]), 0));
+        assert!(linear_ticks(-1e308, 1e308, 5).is_empty(), "infinite span");
+        assert_eq!(
+            linear_ticks(-1e307, 1e307, 4),
+            vec![-1e307, -5e306, 0.0, 5e306, 1e307]
+        );
         let t = linear_ticks(0.0, 2500.0, 5);
         assert_eq!(
             format_linear(&t).0,

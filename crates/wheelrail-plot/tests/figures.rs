@@ -440,3 +440,216 @@ fn files_are_written_atomically() {
     assert!(matches!(err, Error::Io { .. }));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `(x, y, w, h)` of the first `<rect>` line containing `marker`.
+fn rect_with(svg: &str, marker: &str) -> (f64, f64, f64, f64) {
+    let line = svg
+        .lines()
+        .find(|l| l.starts_with("<rect") && l.contains(marker))
+        .unwrap_or_else(|| panic!("no rect with {marker}"));
+    let attr = |name: &str| -> f64 {
+        let s = line.split(&format!(" {name}=\"")).nth(1).unwrap();
+        s[..s.find('"').unwrap()].parse().unwrap()
+    };
+    (attr("x"), attr("y"), attr("width"), attr("height"))
+}
+
+#[test]
+fn legend_avoids_the_data_or_goes_outside() {
+    let x: Vec<f64> = (0..50).map(f64::from).collect();
+    // data hugging the top edge: the legend must go to the bottom
+    let top: Vec<f64> = x.iter().map(|v| 10.0 + 0.01 * v).collect();
+    let low: Vec<f64> = x.iter().map(|_| 0.0).collect();
+    let p = Panel::new("", Axis::linear("x"), Axis::linear("y"))
+        .with_series(Series::new("top", x.clone(), top.clone()))
+        .with_series(Series::new("", x.clone(), low.clone()).with_style(LineStyle::Dotted));
+    let svg = Figure::new("", (600, 400))
+        .with_plot(p.clone())
+        .to_svg()
+        .unwrap();
+    let (fx, fy, fw, fh) = rect_with(&svg, "fill=\"none\" stroke=\"#000000\"");
+    let (lx, ly, lw, lh) = rect_with(&svg, "fill-opacity");
+    assert!(
+        ly > fy + fh / 4.0 && ly + lh < fy + fh,
+        "legend not in the lower part"
+    );
+    assert!(lx > fx && lx + lw < fx + fw);
+    // only the labelled series is in the legend
+    assert_eq!(count(&svg, "legend-sample"), 1);
+
+    let svg = Figure::new("", (600, 400))
+        .with_plot(p.with_legend(Legend::Outside))
+        .to_svg()
+        .unwrap();
+    let (fx, _, fw, _) = rect_with(&svg, "fill=\"none\" stroke=\"#000000\"");
+    let (lx, _, lw, _) = rect_with(&svg, "fill-opacity");
+    assert!(lx > fx + fw, "outside legend must be right of the plot");
+    assert!(lx + lw <= 600.0, "outside legend clipped");
+}
+
+#[test]
+fn isolated_points_are_drawn_as_dots() {
+    let x = vec![1.0, 2.0, 3.0, 4.0, 5.0];
+    let y = vec![1.0, f64::NAN, 3.0, f64::NAN, 5.0];
+    let p = Panel::new("", Axis::linear("x"), Axis::linear("y")).with_series(Series::new("", x, y));
+    let svg = Figure::new("", (400, 300)).with_plot(p).to_svg().unwrap();
+    let dots = polylines(&svg, "series");
+    assert_eq!(dots.len(), 3);
+    for d in dots {
+        let p = points(d);
+        assert_eq!(p.len(), 2);
+        assert_eq!(p[0], p[1]);
+        assert!(d.contains("stroke-linecap=\"round\""));
+    }
+}
+
+#[test]
+fn tiny_and_odd_figures_do_not_panic() {
+    for size in [(16, 16), (40, 300), (300, 40), (120, 90)] {
+        let f = small_figure();
+        let f = Figure { size, ..f };
+        let png = f.to_png_bytes().unwrap();
+        assert_eq!(u32::from_be_bytes(png[16..20].try_into().unwrap()), size.0);
+        f.to_svg().unwrap();
+        let s = Figure::new("t", size).with_plot(surface());
+        s.to_png_bytes().unwrap();
+    }
+    // an empty panel, a constant series, a single point, huge and tiny values
+    let p = Panel::new("", Axis::log("x"), Axis::linear("y"));
+    Figure::new("", (300, 200))
+        .with_plot(p)
+        .to_png_bytes()
+        .unwrap();
+    let p = Panel::new("", Axis::linear("x"), Axis::log("y"))
+        .with_series(Series::new("c", vec![1.0, 1.0], vec![3.0, 3.0]))
+        .with_series(Series::new("big", vec![1.0, 1.0], vec![1e300, 1e-300]));
+    Figure::new("", (300, 200))
+        .with_plot(p)
+        .to_png_bytes()
+        .unwrap();
+    let f = Figure::new("", (300, 200)).with_font_size(60.0).with_plot(
+        Panel::new("", Axis::linear("x"), Axis::linear("y")).with_series(Series::new(
+            "p",
+            vec![0.0],
+            vec![0.0],
+        )),
+    );
+    f.to_png_bytes().unwrap();
+    f.to_svg().unwrap();
+}
+
+#[test]
+fn extreme_linear_range_is_an_error_not_a_hang() {
+    let p = Panel::new("", Axis::linear("x"), Axis::linear("y")).with_series(Series::new(
+        "s",
+        vec![0.0, 1.0],
+        vec![-1e308, 1e308],
+    ));
+    let err = Figure::new("", (300, 200))
+        .with_plot(p)
+        .to_svg()
+        .unwrap_err();
+    assert!(matches!(err, Error::InvalidAxis { .. }), "{err}");
+    // large but drawable
+    let p = Panel::new("", Axis::linear("x"), Axis::linear("y")).with_series(Series::new(
+        "s",
+        vec![0.0, 1.0],
+        vec![-1e306, 1e306],
+    ));
+    Figure::new("", (300, 200))
+        .with_plot(p)
+        .to_png_bytes()
+        .unwrap();
+}
+
+/// Random hostile data (NaN, ±∞, zeros, negatives, huge and tiny values,
+/// empty and mismatched series) never panics: every case is `Ok` or `Err`.
+#[test]
+fn random_hostile_data_never_panics() {
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        state >> 11
+    };
+    let specials = [
+        f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        0.0,
+        -0.0,
+        1e-300,
+        1e300,
+        -1e300,
+        f64::MIN_POSITIVE,
+        f64::MAX,
+    ];
+    let value = |next: &mut dyn FnMut() -> u64| -> f64 {
+        match next() % 10 {
+            0 => specials[(next() % specials.len() as u64) as usize],
+            1..=3 => (next() % 1000) as f64 - 500.0,
+            _ => 10f64.powf((next() % 2000) as f64 / 100.0 - 10.0),
+        }
+    };
+    let (mut ok, mut err) = (0, 0);
+    for case in 0..150 {
+        let n = (next() % 40) as usize;
+        let mut s = Vec::new();
+        for k in 0..(next() % 3 + 1) {
+            let x: Vec<f64> = (0..n).map(|_| value(&mut next)).collect();
+            let mut y: Vec<f64> = (0..n).map(|_| value(&mut next)).collect();
+            if next() % 10 == 0 {
+                y.pop();
+            }
+            s.push(Series::new(format!("s_{k}"), x, y).with_style(match k {
+                0 => LineStyle::Dashed,
+                1 => LineStyle::Dotted,
+                _ => LineStyle::DashDot,
+            }));
+        }
+        let xa = if next() % 2 == 0 {
+            Axis::log("f (Hz)")
+        } else {
+            Axis::linear("f (Hz)")
+        };
+        let ya = if next() % 2 == 0 {
+            Axis::log("y")
+        } else {
+            Axis::linear("y")
+        };
+        let mut p = Panel::new("t", xa, ya);
+        p.series = s;
+        if next() % 4 == 0 {
+            p.break_jumps = Some(value(&mut next));
+        }
+        let fig = Figure::new(
+            "",
+            (160 + (next() % 200) as u32, 120 + (next() % 200) as u32),
+        )
+        .with_plot(p);
+        let r = if case % 3 == 0 {
+            fig.to_png_bytes().map(|_| ())
+        } else {
+            fig.to_svg().map(|_| ())
+        };
+        match r {
+            Ok(()) => ok += 1,
+            Err(_) => err += 1,
+        }
+        // surfaces with random grids and values
+        let nx = (next() % 6) as usize;
+        let ny = (next() % 6) as usize;
+        let x: Vec<f64> = (0..nx).map(|i| i as f64 + 1.0).collect();
+        let y: Vec<f64> = (0..ny).map(|j| j as f64 * 10.0).collect();
+        let z: Vec<Vec<f64>> = (0..ny)
+            .map(|_| (0..nx).map(|_| value(&mut next)).collect())
+            .collect();
+        let sf = Surface::new("", Axis::log("f"), Axis::linear("K"), x, y, z, "z");
+        let _ = Figure::new("", (200, 150)).with_plot(sf).to_png_bytes();
+    }
+    assert!(
+        ok > 10 && err > 10,
+        "ok {ok}, err {err}: the generator should hit both"
+    );
+}
