@@ -52,6 +52,8 @@ enum Command {
     WearModes(commands::wear_modes::WearModesCmd),
     /// Stability of the closed loop (argument principle on det A), optionally over a sweep.
     Stability(commands::stability::StabilityCmd),
+    /// Regenerate every figure of Part 2 (SVG, PNG, CSV) and the report DIR/index.html.
+    Reproduce(commands::reproduce::ReproduceCmd),
 }
 
 /// An error of a command: a deck error (exit 2) or a failure (exit 1).
@@ -93,6 +95,7 @@ fn main() -> ExitCode {
         Command::Response(c) => c.run(&cli.deck),
         Command::WearModes(c) => c.run(&cli.deck),
         Command::Stability(c) => c.run(&cli.deck),
+        Command::Reproduce(c) => c.run(&cli.deck),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,6 +4,7 @@ pub mod contact;
 pub mod creep;
 pub mod deck;
 pub mod receptance;
+pub mod reproduce;
 pub mod response;
 pub mod stability;
 pub mod wear_modes;

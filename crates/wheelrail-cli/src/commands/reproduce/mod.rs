@@ -1,0 +1,132 @@
+//! `wheelrail reproduce --out DIR`: every figure of Part 2 (SVG, PNG, CSV), for the
+//! reference state and for the `paper-1997` preset, and the report `DIR/index.html`.
+
+mod figures;
+mod report;
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use rayon::prelude::*;
+use wheelrail::params::{FrequencyGrid, Spacing};
+use wheelrail::Model;
+use wheelrail_io::write::write_atomic;
+use wheelrail_io::Deck;
+
+use crate::{CliError, DeckArgs};
+
+pub use figures::FigureOut;
+
+/// Regenerate every figure of Part 2 and the report.
+#[derive(clap::Args, Debug)]
+pub struct ReproduceCmd {
+    /// Output directory (created if needed).
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Frequencies of the line figures (log-spaced over the deck's range).
+    #[arg(long, default_value_t = 400)]
+    points: usize,
+    /// Frequencies of the Fig. 7 surfaces.
+    #[arg(long, default_value_t = 300)]
+    surface_points: usize,
+    /// Conformity values of the Fig. 7 surfaces (20 to 100).
+    #[arg(long, default_value_t = 81)]
+    conformity_points: usize,
+    /// Skip the paper-1997 variant.
+    #[arg(long)]
+    no_preset: bool,
+    /// Skip the acceptance-check table of the report (faster).
+    #[arg(long)]
+    no_checks: bool,
+}
+
+fn grid(model: &Model, n: usize) -> Vec<f64> {
+    FrequencyGrid {
+        start_hz: model.frequency.start_hz,
+        stop_hz: model.frequency.stop_hz,
+        points: n.max(2),
+        spacing: Spacing::Log,
+    }
+    .frequencies_hz()
+}
+
+/// Write the figures of one deck into `dir`; returns them (for the report).
+fn write_figures(
+    model: &Model,
+    dir: &Path,
+    cmd: &ReproduceCmd,
+) -> Result<Vec<FigureOut>, CliError> {
+    let freqs = grid(model, cmd.points);
+    let sf = grid(model, cmd.surface_points);
+    let nk = cmd.conformity_points.max(2);
+    let ks: Vec<f64> = (0..nk)
+        .map(|i| 20.0 + 80.0 * i as f64 / (nk - 1) as f64)
+        .collect();
+    let figs = figures::all(model, &freqs, &sf, &ks)?;
+    std::fs::create_dir_all(dir)?;
+    figs.par_iter()
+        .map(|f| -> Result<(), CliError> {
+            let svg = f
+                .figure
+                .to_svg()
+                .map_err(|e| CliError::Run(format!("{}: {e}", f.name)))?;
+            write_atomic(&dir.join(format!("{}.svg", f.name)), svg.as_bytes())?;
+            let png = f
+                .figure
+                .to_png_bytes()
+                .map_err(|e| CliError::Run(format!("{}: {e}", f.name)))?;
+            write_atomic(&dir.join(format!("{}.png", f.name)), &png)?;
+            write_atomic(&dir.join(format!("{}.csv", f.name)), f.csv.as_bytes())?;
+            Ok(())
+        })
+        .collect::<Result<Vec<()>, CliError>>()?;
+    Ok(figs)
+}
+
+impl ReproduceCmd {
+    /// Run.
+    pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
+        let t0 = Instant::now();
+        let deck = super::load_deck(args)?;
+        let model = deck.validate()?;
+        let figs = write_figures(&model, &self.out, self)?;
+        let mut preset: Option<(Deck, Vec<FigureOut>)> = None;
+        if !self.no_preset {
+            let mut d = Deck::new();
+            d.apply_preset("paper-1997")?;
+            if let Some(f) = &args.deck {
+                d.apply_file(f)?;
+            }
+            for s in &args.set {
+                d.apply_set(s)?;
+            }
+            let m = d.validate()?;
+            let pf = write_figures(&m, &self.out.join("paper-1997"), self)?;
+            preset = Some((d, pf));
+        }
+        let checks = if self.no_checks {
+            None
+        } else {
+            Some(report::checks())
+        };
+        let html = report::html(
+            &deck,
+            &figs,
+            preset.as_ref().map(|(d, f)| (d, f.as_slice())),
+            checks.as_deref(),
+        );
+        write_atomic(&self.out.join("index.html"), html.as_bytes())?;
+        eprintln!(
+            "wrote {} figures{} and {} in {:.1} s",
+            figs.len(),
+            if preset.is_some() {
+                " (+ paper-1997 variant)"
+            } else {
+                ""
+            },
+            self.out.join("index.html").display(),
+            t0.elapsed().as_secs_f64()
+        );
+        Ok(())
+    }
+}
