@@ -117,6 +117,38 @@ pub fn track_modes(modes: &mut [WearModes]) {
     }
 }
 
+/// Re W′ (W) of the high-spin single-point model over conformity × frequency: the
+/// Frederick–Valdivia growth map of Part 2 Fig. 7 (Re W′ < 0: the ripple grows).
+///
+/// `rail[i]` is the rail receptance at `freqs[i]`; it does not depend on K, so it is
+/// computed once by the caller and shared. The steady state is computed once per K.
+/// Parallel over K with rayon on the current thread pool (explicit: use
+/// `rayon::ThreadPool::install` to choose the threads); deterministic. Returns z[j][i] at
+/// `ks[j]`, `freqs[i]`, for the deck's ripple (Δ, ψ) together.
+pub fn growth_map(
+    model: &crate::Model,
+    which: crate::coupling::case::ContactModel,
+    ks: &[f64],
+    rail: &[crate::track::receptance::RailReceptance],
+) -> crate::Result<Vec<Vec<f64>>> {
+    use rayon::prelude::*;
+    ks.par_iter()
+        .map(|k| {
+            let mut m = *model;
+            m.operating.conformity = *k;
+            let case = crate::coupling::case::SinglePointCase::new(&m, which)?;
+            let [d, p] = case.deck_inputs();
+            let both = crate::coupling::single_point::Input {
+                displacement_m: d.displacement_m,
+                rotation_rad: p.rotation_rad,
+            };
+            rail.iter()
+                .map(|r| Ok(case.solve(r, &[both])?[0].w_w.re))
+                .collect::<crate::Result<Vec<f64>>>()
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

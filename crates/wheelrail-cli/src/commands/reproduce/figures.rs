@@ -3,8 +3,7 @@
 //! Line styles follow the captions (solid / dashed / dash-dot / dotted). Every figure's
 //! data also goes to a tidy CSV beside it.
 
-use rayon::prelude::*;
-use wheelrail::coupling::case::{ContactModel, SinglePointCase};
+use wheelrail::coupling::case::ContactModel;
 use wheelrail::track::receptance::{RailReceptance, Track};
 use wheelrail::{Complex64, Model};
 use wheelrail_plot::{Axis, Figure, Legend, LineStyle, Panel, Series, Surface};
@@ -184,31 +183,6 @@ fn with_sets(model: &Model, sets: &[(&str, f64)]) -> Model {
     m
 }
 
-/// Re W′ (W) of the high-spin model over conformity × frequency, the rail receptances
-/// computed once per frequency and shared by every K (they do not depend on K).
-pub fn w_surface(
-    model: &Model,
-    ks: &[f64],
-    freqs: &[f64],
-    rail: &[RailReceptance],
-) -> Result<Vec<Vec<f64>>, CliError> {
-    ks.par_iter()
-        .map(|k| {
-            let m = with_sets(model, &[("k", *k)]);
-            let case = SinglePointCase::new(&m, ContactModel::HighSpin)?;
-            let inputs = case.deck_inputs();
-            let both = wheelrail::coupling::single_point::Input {
-                displacement_m: inputs[0].displacement_m,
-                rotation_rad: inputs[1].rotation_rad,
-            };
-            rail.iter()
-                .zip(freqs)
-                .map(|(r, _)| Ok(case.solve(r, &[both])?[0].w_w.re))
-                .collect::<Result<Vec<f64>, CliError>>()
-        })
-        .collect()
-}
-
 fn surface_figure(
     name: &str,
     title: &str,
@@ -363,7 +337,7 @@ pub fn all(
         ("fig7c", "Fig. 7c — Re W′, ψ = 0 and lateral creepage / 5", "As Fig. 7b with the steady lateral creepage reduced by a factor 5.", with_sets(model, &[("psi", 0.0), ("xiy", model.operating.creepage_lateral / 5.0)])),
     ];
     for (name, title, caption, m) in variants {
-        let z = w_surface(&m, ks, surface_freqs, &rail)?;
+        let z = wheelrail::wear::growth_map(&m, ContactModel::HighSpin, ks, &rail)?;
         out.push(surface_figure(name, title, caption, ks, surface_freqs, z));
     }
     // Fig 8: two-point
