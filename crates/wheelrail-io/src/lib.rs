@@ -4,11 +4,14 @@
 //!   validated [`wheelrail::Model`];
 //! - [`deck`]: layered sources (reference state → preset → file → `--set`), parsing with
 //!   spans, validation with pointed errors;
+//! - [`sweep`]: parameter sweeps (grids over deck keys, resumable chunked output,
+//!   shards, merge);
 //! - [`write`]: atomic file output (write, then rename) and table helpers.
 #![deny(missing_docs)]
 
 pub mod deck;
 pub mod spec;
+pub mod sweep;
 pub mod write;
 
 pub use deck::{Deck, DeckError, Origin};
