@@ -16,6 +16,39 @@
 //!   the results in chunks of [`SweepPlan::chunk_size`] consecutive cases.
 //! - [`merge`]: checks that every chunk is present and joins them into one tidy CSV.
 //!
+//! # Example
+//!
+//! ```
+//! use wheelrail_io::sweep::{self, FrequencyAxis, Row, RunOptions, SweepPlan, Vary};
+//! use wheelrail_io::Deck;
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let base = Deck::new(); // the reference state, then preset and deck file
+//! let plan = SweepPlan::new(
+//!     "single-point",
+//!     vec!["contact.friction=0.3".into()], // --set, applied first
+//!     vec![
+//!         Vary::parse("contact.conformity=20:100:5")?,
+//!         Vary::parse("support.pad=soft,hard")?,
+//!     ],
+//!     FrequencyAxis::from_grid(&base.validate()?.frequency),
+//!     sweep::DEFAULT_CHUNK_SIZE,
+//! )?;
+//! # let dir = std::env::temp_dir().join(format!("wheelrail-sweep-doc-{}", std::process::id()));
+//! let freqs = plan.frequencies_hz();
+//! let summary = sweep::run(&plan, &base, &dir, &RunOptions::default(), |case| {
+//!     let (_deck, model) = plan.case_deck(&base, case.index).map_err(|e| e.to_string())?;
+//!     Ok(freqs
+//!         .iter()
+//!         .map(|&f| Row::new(case.index, f, "y", model.operating.conformity * f, 0.0))
+//!         .collect())
+//! })?;
+//! assert_eq!(summary.cases, 10);
+//! sweep::merge_dir(&dir)?; // DIR/sweep.csv
+//! # std::fs::remove_dir_all(&dir)?;
+//! # Ok(())
+//! # }
+//! ```
+//!
 //! # Directory layout and file formats
 //!
 //! ```text

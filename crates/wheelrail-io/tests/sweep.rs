@@ -954,3 +954,63 @@ fn quantity_with_comma_is_quoted() {
     );
     assert_eq!(csv.lines().count(), 13);
 }
+
+// ---------------------------------------------------------------------------------------
+// Parquet (only with `--features parquet`)
+
+#[cfg(feature = "parquet")]
+#[test]
+fn parquet_merge_reads_back() {
+    use arrow_array::{Array, Float64Array, StringArray, UInt64Array};
+    use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+
+    let plan = plan_2d();
+    let dir = TempDir::new("parquet");
+    run(&plan, &Deck::new(), dir.path(), &opts(2), |c| {
+        Ok(synthetic(&plan, c))
+    })
+    .expect("run");
+    let out = dir.path().join("sweep.parquet");
+    let m = sweep::merge_parquet(&[dir.path()], &out).expect("parquet");
+    assert_eq!(m.rows, 120);
+    let file = std::fs::File::open(&out).expect("open");
+    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
+        .expect("reader")
+        .build()
+        .expect("build");
+    let mut rows = 0;
+    let mut first = None;
+    for batch in reader {
+        let batch = batch.expect("batch");
+        let names: Vec<String> = batch
+            .schema()
+            .fields()
+            .iter()
+            .map(|f| f.name().clone())
+            .collect();
+        assert_eq!(names, plan.columns());
+        if first.is_none() {
+            let case = batch.column(0).as_any().downcast_ref::<UInt64Array>();
+            let k = batch.column(1).as_any().downcast_ref::<Float64Array>();
+            let pad = batch.column(2).as_any().downcast_ref::<StringArray>();
+            let re = batch.column(5).as_any().downcast_ref::<Float64Array>();
+            first = Some((
+                case.map(|a| a.value(0)),
+                k.map(|a| a.value(0)),
+                pad.map(|a| a.value(0).to_string()),
+                re.map(|a| a.value(0)),
+            ));
+        }
+        rows += batch.num_rows();
+        assert_eq!(batch.column(0).null_count(), 0);
+    }
+    assert_eq!(rows, 120);
+    let (case, k, pad, re) = first.expect("one batch");
+    assert_eq!(case, Some(0));
+    assert!(k.is_some_and(|k| (k - 20.0).abs() < 1e-12));
+    assert_eq!(pad.as_deref(), Some("soft"));
+    assert!(re.is_some_and(|r| (r - 200.0).abs() < 1e-9));
+    // The metadata file beside it.
+    let meta = Manifest::read_file(&dir.path().join("sweep.json")).expect("manifest");
+    assert_eq!(meta.plan, plan);
+}
