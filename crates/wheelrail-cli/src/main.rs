@@ -54,6 +54,8 @@ enum Command {
     Stability(commands::stability::StabilityCmd),
     /// Regenerate every figure of Part 2 (SVG, PNG, CSV) and the report DIR/index.html.
     Reproduce(commands::reproduce::ReproduceCmd),
+    /// Vary deck keys over a grid (parallel, resumable, shardable); `sweep merge DIR` joins shards.
+    Sweep(commands::sweep::SweepCmd),
 }
 
 /// An error of a command: a deck error (exit 2) or a failure (exit 1).
@@ -96,6 +98,7 @@ fn main() -> ExitCode {
         Command::WearModes(c) => c.run(&cli.deck),
         Command::Stability(c) => c.run(&cli.deck),
         Command::Reproduce(c) => c.run(&cli.deck),
+        Command::Sweep(c) => c.run(&cli.deck),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

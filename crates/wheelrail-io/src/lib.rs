@@ -4,12 +4,15 @@
 //!   validated [`wheelrail::Model`];
 //! - [`deck`]: layered sources (reference state → preset → file → `--set`), parsing with
 //!   spans, validation with pointed errors;
+//! - [`outputs`]: the computations behind the commands (response, wear modes) as
+//!   structured results;
 //! - [`sweep`]: parameter sweeps (grids over deck keys, resumable chunked output,
 //!   shards, merge);
 //! - [`write`](mod@write): atomic file output (write, then rename) and table helpers.
 #![deny(missing_docs)]
 
 pub mod deck;
+pub mod outputs;
 pub mod spec;
 pub mod sweep;
 pub mod write;

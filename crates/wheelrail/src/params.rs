@@ -305,6 +305,12 @@ impl FrequencyGrid {
         (0..self.points)
             .map(|i| {
                 let t = i as f64 / n;
+                if i == 0 {
+                    return self.start_hz; // exact endpoints
+                }
+                if i + 1 == self.points {
+                    return self.stop_hz;
+                }
                 match self.spacing {
                     Spacing::Log => {
                         (self.start_hz.ln() + t * (self.stop_hz.ln() - self.start_hz.ln())).exp()

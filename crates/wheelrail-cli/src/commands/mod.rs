@@ -7,6 +7,7 @@ pub mod receptance;
 pub mod reproduce;
 pub mod response;
 pub mod stability;
+pub mod sweep;
 pub mod wear_modes;
 
 use wheelrail::params::{FrequencyGrid, Spacing};

@@ -2,10 +2,9 @@
 //! eigenvector ratios Δ_A:Δ_B (Part 2 eqs 3–5), modes tracked continuously.
 
 use serde_json::json;
-use wheelrail::coupling::case::TwoPointCase;
-use wheelrail::track::receptance::Track;
-use wheelrail::wear::{track_modes, WearModes};
-use wheelrail::{Complex64, Model};
+use wheelrail::wear::WearModes;
+use wheelrail::Complex64;
+pub use wheelrail_io::outputs::wear_modes as compute;
 
 use super::FreqArgs;
 use crate::output::clist;
@@ -19,27 +18,6 @@ pub struct WearModesCmd {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-}
-
-/// A 2×2 wear matrix P_ij (W/m).
-pub type WearMatrix = [[Complex64; 2]; 2];
-
-/// Wear matrices and tracked modes over `freqs`.
-pub fn compute(
-    model: &Model,
-    freqs: &[f64],
-) -> Result<(Vec<WearMatrix>, Vec<WearModes>), CliError> {
-    let track = Track::new(model)?;
-    let case = TwoPointCase::new(model)?;
-    let mut ps = Vec::with_capacity(freqs.len());
-    let mut ms = Vec::with_capacity(freqs.len());
-    for f in freqs {
-        let (p, m) = case.wear(&track.at(*f)?)?;
-        ps.push(p);
-        ms.push(m);
-    }
-    track_modes(&mut ms);
-    Ok((ps, ms))
 }
 
 impl WearModesCmd {

@@ -1,0 +1,155 @@
+//! `wheelrail sweep`: deck keys varied over a grid, for any model, over a frequency grid;
+//! parallel, deterministic, resumable, shardable (`wheelrail_io::sweep`).
+
+use std::path::PathBuf;
+
+use serde_json::json;
+use wheelrail::coupling::case::ContactModel;
+use wheelrail_io::outputs::sweep_rows;
+use wheelrail_io::sweep::{self, FrequencyAxis, RunOptions, Shard, SweepError, SweepPlan, Vary};
+
+use super::FreqArgs;
+use crate::{CliError, DeckArgs};
+
+/// Sweep deck keys over a grid; `wheelrail sweep merge DIR` joins the chunks (and shards).
+#[derive(clap::Args, Debug)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct SweepCmd {
+    #[command(subcommand)]
+    merge: Option<SweepSub>,
+    /// A varied key: KEY=START:STOP:N (linear), KEY=log:START:STOP:N, or KEY=v1,v2,...
+    /// (repeatable: the first varies slowest).
+    #[arg(long, value_name = "KEY=GRID")]
+    vary: Vec<String>,
+    /// Contact model.
+    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point"])]
+    model: String,
+    #[command(flatten)]
+    freq: FreqArgs,
+    /// Output directory (chunks, manifest sweep.json, merged sweep.csv).
+    #[arg(long, default_value = "sweep-out")]
+    out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Run only chunks c with c mod N = K (0 ≤ K < N), for a job array: --shard K/N.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// Cases per chunk file.
+    #[arg(long, default_value_t = sweep::DEFAULT_CHUNK_SIZE)]
+    chunk_size: usize,
+    /// Only these quantities (comma separated), e.g. w_w,r_theta_m; default: all.
+    #[arg(long, value_delimiter = ',')]
+    quantity: Vec<String>,
+    /// Replace a different sweep found in the directory.
+    #[arg(long)]
+    force: bool,
+}
+
+#[derive(clap::Subcommand, Debug)]
+enum SweepSub {
+    /// Join the chunks of one or more sweep directories (shards) into DIR/sweep.csv.
+    Merge {
+        /// The sweep directory (the merged CSV goes here).
+        dir: PathBuf,
+        /// Further directories holding shards of the same sweep.
+        #[arg(long = "with")]
+        with: Vec<PathBuf>,
+        /// Also write a Parquet file (needs the `parquet` cargo feature).
+        #[arg(long, value_name = "FILE")]
+        parquet: Option<PathBuf>,
+    },
+}
+
+fn sweep_err(e: SweepError) -> CliError {
+    match e {
+        SweepError::Deck(d) => CliError::Deck(d),
+        SweepError::Invalid(m) => CliError::Usage(m),
+        other => CliError::Run(other.to_string()),
+    }
+}
+
+impl SweepCmd {
+    /// Run.
+    pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
+        if let Some(SweepSub::Merge { dir, with, parquet }) = &self.merge {
+            let mut dirs = vec![dir.clone()];
+            dirs.extend(with.iter().cloned());
+            let out = dir.join(sweep::MERGED_CSV);
+            let s = sweep::merge(&dirs, &out).map_err(sweep_err)?;
+            if let Some(p) = parquet {
+                #[cfg(feature = "parquet")]
+                {
+                    sweep::merge_parquet(&dirs, p).map_err(sweep_err)?;
+                }
+                #[cfg(not(feature = "parquet"))]
+                {
+                    return Err(CliError::Usage(format!(
+                        "--parquet {}: this build has no Parquet support; rebuild with `cargo build --release --features parquet`",
+                        p.display()
+                    )));
+                }
+            }
+            eprintln!("merged {:?} into {}", s, out.display());
+            return Ok(());
+        }
+        if self.vary.is_empty() {
+            return Err(CliError::Usage("sweep needs at least one --vary KEY=GRID, e.g. --vary contact.conformity=20:100:81".into()));
+        }
+        let which = ContactModel::from_name(&self.model)
+            .ok_or_else(|| CliError::Usage(format!("unknown model `{}`", self.model)))?;
+        let mut base = wheelrail_io::Deck::new();
+        if let Some(p) = &args.preset {
+            base.apply_preset(p)?;
+        }
+        if let Some(f) = &args.deck {
+            base.apply_file(f)?;
+        }
+        let m0 = base.validate()?;
+        let varies = self
+            .vary
+            .iter()
+            .map(|v| Vary::parse(v))
+            .collect::<Result<Vec<_>, _>>()?;
+        let grid = self.freq.grid(m0.frequency)?;
+        let plan = SweepPlan::new(
+            which.name(),
+            args.set.clone(),
+            varies,
+            FrequencyAxis::from_grid(&grid),
+            self.chunk_size,
+        )
+        .map_err(sweep_err)?;
+        let shard = match &self.shard {
+            Some(s) => Some(s.parse::<Shard>().map_err(sweep_err)?),
+            None => None,
+        };
+        let freqs = plan.frequencies_hz();
+        let opts = RunOptions {
+            shard,
+            threads: self.threads,
+            progress: !self.quiet,
+            force: self.force,
+        };
+        let summary = sweep::run(&plan, &base, &self.out, &opts, |case| {
+            let (_, model) = plan
+                .case_deck(&base, case.index)
+                .map_err(|e| e.to_string())?;
+            sweep_rows(case.index, &model, which, &freqs, &self.quantity).map_err(|e| e.to_string())
+        })
+        .map_err(sweep_err)?;
+        if shard.is_none() {
+            sweep::merge_dir(&self.out).map_err(sweep_err)?;
+        }
+        let v = json!({
+            "cases": summary.cases, "chunks": summary.chunks, "chunks_skipped": summary.chunks_skipped,
+            "chunks_written": summary.chunks_written, "cases_solved": summary.cases_solved,
+            "dir": self.out.display().to_string(),
+        });
+        eprintln!("{v}");
+        Ok(())
+    }
+}
