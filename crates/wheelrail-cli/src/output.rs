@@ -1,7 +1,5 @@
 //! Output helpers shared by the commands.
 
-use wheelrail::Complex64;
-
 use crate::CliError;
 
 /// Pretty JSON text, refusing non-finite numbers (never a silent NaN in the output).
@@ -29,14 +27,4 @@ fn check_finite(v: &serde_json::Value, path: &str) -> Result<(), CliError> {
         }
         _ => Ok(()),
     }
-}
-
-/// A complex number as a JSON `[re, im]` pair.
-pub fn cpair(z: Complex64) -> serde_json::Value {
-    serde_json::json!([z.re, z.im])
-}
-
-/// A list of complex numbers as `[[re, im], ...]`.
-pub fn clist(zs: &[Complex64]) -> serde_json::Value {
-    serde_json::Value::Array(zs.iter().map(|z| cpair(*z)).collect())
 }

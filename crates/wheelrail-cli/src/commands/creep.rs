@@ -1,10 +1,8 @@
 //! `wheelrail creep`: the steady creep forces and the linearised contact law at one frequency.
 
-use serde_json::json;
 use wheelrail::contact::{LinearisedLaw, SteadyForces};
 use wheelrail::coupling::case::{ContactModel, SinglePointCase, TwoPointCase};
 
-use crate::output::cpair;
 use crate::{CliError, DeckArgs};
 
 /// Steady forces, W0 and the linearised law Q′ = S·[ξ′x, ξ′y, ξ′s] + p·P′ at one frequency.
@@ -19,26 +17,6 @@ pub struct CreepCmd {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-}
-
-/// The JSON object of one contact: steady forces, S (rows Qx, Qy, Mz; columns ξx, ξy, ξs)
-/// and the load term, complex numbers as [re, im].
-pub fn law_json(steady: &SteadyForces, law: &LinearisedLaw) -> serde_json::Value {
-    let s: Vec<serde_json::Value> = law
-        .s_matrix
-        .iter()
-        .map(|row| serde_json::Value::Array(row.iter().map(|z| cpair(*z)).collect()))
-        .collect();
-    json!({
-        "qx0_n": steady.qx0_n,
-        "qy0_n": steady.qy0_n,
-        "mz0_nm": steady.mz0_nm,
-        "w0_w": steady.w0_w,
-        "s_matrix": s,
-        "s_matrix_units": [["N", "N", "N m"], ["N", "N", "N m"], ["N m", "N m", "N m^2"]],
-        "load_term": law.load_term.iter().map(|z| cpair(*z)).collect::<Vec<_>>(),
-        "load_term_units": ["-", "-", "m"],
-    })
 }
 
 fn print_law(name: &str, steady: &SteadyForces, law: &LinearisedLaw) {
@@ -76,62 +54,39 @@ impl CreepCmd {
         }
         let which = ContactModel::from_name(&self.model)
             .ok_or_else(|| CliError::Usage(format!("unknown model `{}`", self.model)))?;
-        let out = match which {
+        if self.json {
+            let out = wheelrail_io::outputs::creep_json(&model, which, self.freq_hz)?;
+            println!("{}", crate::output::json_string(&out)?);
+            return Ok(());
+        }
+        match which {
             ContactModel::TwoPoint => {
                 let case = TwoPointCase::new(&model)?;
                 let laws = case.laws(self.freq_hz)?;
                 let pts = &case.contact.points;
-                if !self.json {
-                    for (i, n) in ["A", "B"].iter().enumerate() {
-                        print_law(
-                            &format!(
-                                "point {n}: y = {:.2} mm, xi_x0 = {:.4e}, xi_y0 = {:.4e}",
-                                pts[i].y_m * 1e3,
-                                pts[i].law.creepages.longitudinal,
-                                pts[i].law.creepages.lateral
-                            ),
-                            &pts[i].law.steady,
-                            &laws[i],
-                        );
-                    }
-                    return Ok(());
+                for (i, n) in ["A", "B"].iter().enumerate() {
+                    print_law(
+                        &format!(
+                            "point {n}: y = {:.2} mm, xi_x0 = {:.4e}, xi_y0 = {:.4e}",
+                            pts[i].y_m * 1e3,
+                            pts[i].law.creepages.longitudinal,
+                            pts[i].law.creepages.lateral
+                        ),
+                        &pts[i].law.steady,
+                        &laws[i],
+                    );
                 }
-                let mut a = law_json(&pts[0].law.steady, &laws[0]);
-                let mut b = law_json(&pts[1].law.steady, &laws[1]);
-                for (v, p) in [(&mut a, &pts[0]), (&mut b, &pts[1])] {
-                    if let Some(o) = v.as_object_mut() {
-                        o.insert("y_m".into(), json!(p.y_m));
-                        o.insert("xi_x0".into(), json!(p.law.creepages.longitudinal));
-                        o.insert("xi_y0".into(), json!(p.law.creepages.lateral));
-                        o.insert(
-                            "hertz_stiffness_n_per_m".into(),
-                            json!(p.law.hertz.stiffness_n_per_m),
-                        );
-                    }
-                }
-                let total_w0 = pts[0].law.steady.w0_w + pts[1].law.steady.w0_w;
-                json!({"model": which.name(), "freq_hz": self.freq_hz, "a": a, "b": b, "w0_w": total_w0})
             }
             _ => {
                 let case = SinglePointCase::new(&model, which)?;
                 let law = case.law(self.freq_hz)?;
-                if !self.json {
-                    print_law(
-                        &format!("{} law at {} Hz", which.name(), self.freq_hz),
-                        &case.steady,
-                        &law,
-                    );
-                    return Ok(());
-                }
-                let mut v = law_json(&case.steady, &law);
-                if let Some(o) = v.as_object_mut() {
-                    o.insert("model".into(), json!(which.name()));
-                    o.insert("freq_hz".into(), json!(self.freq_hz));
-                }
-                v
+                print_law(
+                    &format!("{} law at {} Hz", which.name(), self.freq_hz),
+                    &case.steady,
+                    &law,
+                );
             }
-        };
-        println!("{}", crate::output::json_string(&out)?);
+        }
         Ok(())
     }
 }

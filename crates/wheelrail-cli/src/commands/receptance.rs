@@ -1,11 +1,9 @@
 //! `wheelrail receptance`: rail receptances at the railhead reference point R.
 
-use serde_json::json;
 use wheelrail::track::receptance::{RailReceptance, Track};
 use wheelrail_io::write::{write_atomic, Table};
 
 use super::FreqArgs;
-use crate::output::clist;
 use crate::{CliError, DeckArgs};
 
 /// Rail receptances H22 (m/N), H33 (m/N), H44 (rad/(N m)), H24 (m/(N m)) over a frequency grid.
@@ -75,17 +73,7 @@ impl ReceptanceCmd {
         }
         let cut_lat = track.lateral_cut_on_frequencies_hz();
         if self.json {
-            let v = json!({
-                "frequency_hz": freqs,
-                "H22": clist(&h22),
-                "H33": clist(&h33),
-                "H44": clist(&h44),
-                "H24": clist(&h24),
-                "units": {"H22": "m/N", "H33": "m/N", "H44": "rad/(N m)", "H24": "m/(N m)"},
-                "web_stiffness_factor": track.web_factor(),
-                "lateral_cut_on_hz": cut_lat,
-                "vertical_cut_on_hz": track.vertical_cut_on_frequencies_hz(),
-            });
+            let v = wheelrail_io::outputs::receptance_json(&model, &freqs)?;
             println!("{}", crate::output::json_string(&v)?);
         } else if self.csv.is_none() {
             println!(

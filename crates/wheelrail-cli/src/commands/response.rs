@@ -1,14 +1,11 @@
 //! `wheelrail response`: forced response to the deck's ripple (Δ, ψ).
 
-use serde_json::json;
 use wheelrail::coupling::case::ContactModel;
 use wheelrail::wear::Verdict;
-use wheelrail::Complex64;
-pub use wheelrail_io::outputs::{compute, ResponseSet, Series};
+pub use wheelrail_io::outputs::{compute, ResponseSet};
 use wheelrail_io::write::write_atomic;
 
 use super::FreqArgs;
-use crate::output::clist;
 use crate::{CliError, DeckArgs};
 
 /// Forced response of the closed loop to the ripple Δ, ψ of the deck.
@@ -25,14 +22,6 @@ pub struct ResponseCmd {
     /// Write a tidy CSV (frequency, input, quantity, re, im, magnitude, phase), atomically.
     #[arg(long, value_name = "FILE")]
     csv: Option<std::path::PathBuf>,
-}
-
-fn series_json(s: &Series) -> serde_json::Value {
-    serde_json::Value::Object(s.iter().map(|(k, v)| (k.to_string(), clist(v))).collect())
-}
-
-fn verdicts(w: &[Complex64]) -> Vec<&'static str> {
-    w.iter().map(|z| Verdict::of(*z).name()).collect()
 }
 
 impl ResponseCmd {
@@ -68,20 +57,7 @@ impl ResponseCmd {
             write_atomic(path, out.as_bytes())?;
         }
         if self.json {
-            let v = json!({
-                "model": which.name(),
-                "deck": deck.to_json(),
-                "steady": set.steady,
-                "frequency_hz": set.freqs,
-                "input": {"displacement_m": model.ripple.displacement_m, "rotation_rad": model.ripple.rotation_rad,
-                          "phase_reference": "amplitudes are complex relative to the input: the displacement response to Delta, the rotation response to psi; Delta and psi are in phase, so the combined response is their sum"},
-                "response": series_json(&comb),
-                "response_displacement": series_json(&set.displacement),
-                "response_rotation": series_json(&set.rotation),
-                "verdict": verdicts(&comb["w_w"]),
-                "verdict_displacement": verdicts(&set.displacement["w_w"]),
-                "verdict_rotation": verdicts(&set.rotation["w_w"]),
-            });
+            let v = wheelrail_io::outputs::response_json(&deck, &model, which, &freqs)?;
             println!("{}", crate::output::json_string(&v)?);
         } else if self.csv.is_none() {
             let main: &[&str] = match which {

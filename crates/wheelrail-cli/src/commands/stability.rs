@@ -1,10 +1,7 @@
 //! `wheelrail stability`: zeros of det A(s) in the right half-plane (argument principle).
 
-use serde_json::json;
-use wheelrail::coupling::case::{ContactModel, SinglePointCase, TwoPointCase};
-use wheelrail::stability::{self, CausalReference, StabilityReport};
-use wheelrail::Model;
-use wheelrail_io::Deck;
+use wheelrail::coupling::case::ContactModel;
+use wheelrail::stability;
 
 use crate::{CliError, DeckArgs};
 
@@ -23,59 +20,6 @@ pub struct StabilityCmd {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-}
-
-/// Analyse one model.
-pub fn analyse(
-    model: &Model,
-    which: ContactModel,
-    f_max: f64,
-) -> Result<StabilityReport, CliError> {
-    let refs = CausalReference::default();
-    Ok(match which {
-        ContactModel::TwoPoint => stability::two_point(&TwoPointCase::new(model)?, &refs, f_max)?,
-        _ => stability::single_point(&SinglePointCase::new(model, which)?, &refs, f_max)?,
-    })
-}
-
-fn report_json(r: &StabilityReport) -> serde_json::Value {
-    json!({
-        "unstable_roots": r.unstable_roots,
-        "rail_unstable_roots": r.rail_unstable_roots,
-        "winding_turns": r.winding_turns,
-        "margin": r.margin,
-        "margin_freq_hz": r.margin_freq_hz,
-        "max_freq_hz": r.max_freq_hz,
-        "evaluations": r.evaluations,
-        "stable": r.unstable_roots == 0,
-    })
-}
-
-/// The built-in sweep: one-at-a-time variations about the deck (as --set overrides).
-pub fn sweep_cases() -> Vec<Vec<String>> {
-    let mut v: Vec<Vec<String>> = vec![vec![]];
-    for k in [20.0, 21.0, 40.0, 51.0, 80.0, 100.0] {
-        v.push(vec![format!("contact.conformity={k}")]);
-    }
-    for mag in [1.45e-3, 5e-3] {
-        for (sx, sy) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
-            v.push(vec![
-                format!("contact.creepage_longitudinal={}", sx * mag),
-                format!("contact.creepage_lateral={}", sy * mag),
-            ]);
-        }
-    }
-    v.push(vec![
-        "contact.creepage_longitudinal=0".into(),
-        "contact.creepage_lateral=0".into(),
-    ]);
-    for speed in [13.9, 55.6] {
-        v.push(vec![format!("contact.speed_m_s={speed}")]);
-    }
-    for mu in [0.2, 0.6] {
-        v.push(vec![format!("contact.friction={mu}")]);
-    }
-    v
 }
 
 impl StabilityCmd {
@@ -100,39 +44,15 @@ impl StabilityCmd {
                 .filter_map(|m| ContactModel::from_name(m))
                 .collect()
         };
-        let cases: Vec<Vec<String>> = if self.sweep {
-            sweep_cases()
-        } else {
-            vec![vec![]]
-        };
-        let mut rows = Vec::new();
-        let mut all_stable = true;
-        for sets in &cases {
-            let mut d: Deck = deck.clone();
-            for s in sets {
-                d.apply_set(s)?;
-            }
-            let m = d.validate()?;
-            for which in &models {
-                let r = analyse(&m, *which, self.max_freq_hz)?;
-                all_stable &= r.unstable_roots == 0;
-                rows.push((sets.clone(), *which, r));
-            }
-        }
+        let rows =
+            wheelrail_io::outputs::stability_rows(&deck, &models, self.sweep, self.max_freq_hz)
+                .map_err(|e| match e {
+                    wheelrail_io::outputs::OutputError::Deck(d) => CliError::Deck(d),
+                    wheelrail_io::outputs::OutputError::Model(m) => CliError::Run(m.to_string()),
+                })?;
+        let all_stable = rows.iter().all(|(_, _, r)| r.unstable_roots == 0);
         if self.json {
-            let v: Vec<serde_json::Value> = rows
-                .iter()
-                .map(|(sets, w, r)| {
-                    let mut o = report_json(r);
-                    if let Some(obj) = o.as_object_mut() {
-                        obj.insert("model".into(), json!(w.name()));
-                        obj.insert("overrides".into(), json!(sets));
-                    }
-                    o
-                })
-                .collect();
-            let out = json!({"all_stable": all_stable, "cases": v,
-                "damping": "hysteretic loss factors replaced by Kelvin-Voigt dampers equal at 180 Hz (pads), 100 Hz (ballast), 1650 Hz (rail)"});
+            let out = wheelrail_io::outputs::stability_json(&rows);
             println!("{}", crate::output::json_string(&out)?);
         } else {
             println!("# argument principle on det A(i omega), 0.5 Hz .. {} Hz; causal (Kelvin-Voigt) damping", self.max_freq_hz);

@@ -1,13 +1,9 @@
 //! `wheelrail wear-modes`: the two-point wear matrix P_ij(ω), its eigenvalues and
 //! eigenvector ratios Δ_A:Δ_B (Part 2 eqs 3–5), modes tracked continuously.
 
-use serde_json::json;
-use wheelrail::wear::WearModes;
-use wheelrail::Complex64;
 pub use wheelrail_io::outputs::wear_modes as compute;
 
 use super::FreqArgs;
-use crate::output::clist;
 use crate::{CliError, DeckArgs};
 
 /// Two-point wear eigen-analysis over a frequency grid.
@@ -26,26 +22,11 @@ impl WearModesCmd {
         let deck = super::load_deck(args)?;
         let model = deck.validate()?;
         let freqs = self.freq.grid(model.frequency)?.frequencies_hz();
-        let (ps, ms) = compute(&model, &freqs)?;
-        let col =
-            |f: &dyn Fn(&WearModes) -> Complex64| -> Vec<Complex64> { ms.iter().map(f).collect() };
         if self.json {
-            let pij =
-                |i: usize, j: usize| -> Vec<Complex64> { ps.iter().map(|p| p[i][j]).collect() };
-            let v = json!({
-                "frequency_hz": freqs,
-                "lambda1_w_per_m": clist(&col(&|m| m.eigenvalues[0])),
-                "lambda2_w_per_m": clist(&col(&|m| m.eigenvalues[1])),
-                "ratio1": clist(&col(&|m| m.ratios[0])),
-                "ratio2": clist(&col(&|m| m.ratios[1])),
-                "mode_names": ["displacement (ratio phase near 0 deg at the first frequency)", "rotation"],
-                "p11_w_per_m": clist(&pij(0, 0)),
-                "p12_w_per_m": clist(&pij(0, 1)),
-                "p21_w_per_m": clist(&pij(1, 0)),
-                "p22_w_per_m": clist(&pij(1, 1)),
-            });
+            let v = wheelrail_io::outputs::wear_modes_json(&model, &freqs)?;
             println!("{}", crate::output::json_string(&v)?);
         } else {
+            let (_, ms) = compute(&model, &freqs)?;
             println!("# two-point wear modes: eigenvalues (W/m) and eigenvector ratios Delta_A:Delta_B (magnitude, phase deg)");
             println!(
                 "{:>10} {:>12} {:>12} {:>9} {:>8} {:>12} {:>12} {:>9} {:>8}",
