@@ -123,7 +123,7 @@ pub fn track_modes(modes: &mut [WearModes]) {
 /// `rail[i]` is the rail receptance at `freqs[i]`; it does not depend on K, so it is
 /// computed once by the caller and shared. The steady state is computed once per K.
 /// Parallel over K with rayon on the current thread pool (explicit: use
-/// `rayon::ThreadPool::install` to choose the threads); deterministic. Returns z[j][i] at
+/// `rayon::ThreadPool::install` to choose the threads); deterministic. Returns `z[j][i]` at
 /// `ks[j]`, `freqs[i]`, for the deck's ripple (Δ, ψ) together.
 pub fn growth_map(
     model: &crate::Model,
