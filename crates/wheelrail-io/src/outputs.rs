@@ -150,7 +150,7 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
             let inputs = case.deck_inputs();
             for f in freqs {
                 let rail = track.at(*f)?;
-                let out = case.solve(&rail, &inputs)?;
+                let out = case.solve_n(&rail, &inputs)?;
                 for (s, o) in [(&mut d, &out[0]), (&mut r, &out[1])] {
                     let x = o.x;
                     push(s, "w2_m", x[idx::W2]);

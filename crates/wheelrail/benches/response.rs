@@ -29,7 +29,7 @@ fn single_point(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Com
     let mut acc = Complex64::new(0.0, 0.0);
     for f in freqs {
         let rail = track.at(*f)?;
-        for r in case.solve(&rail, &inputs)? {
+        for r in case.solve_n(&rail, &inputs)? {
             acc += r.w_w + r.r_theta_m;
         }
     }

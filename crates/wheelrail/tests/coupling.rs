@@ -238,3 +238,25 @@ fn rigid_roll_about_profile_centre_leaves_contact_unchanged() {
         assert!(v.norm() < 1e-15, "row {row}: {v}");
     }
 }
+
+/// The allocation-free fast path (precomputed maps, fixed inputs) equals the general solve.
+#[test]
+fn fast_path_equals_general_solve() {
+    let m = Model::reference();
+    let track = Track::new(&m).expect("track");
+    for which in [ContactModel::LowSpin, ContactModel::HighSpin] {
+        let case = SinglePointCase::new(&m, which).expect("case");
+        let inputs = case.deck_inputs();
+        for f in FREQS {
+            let rail = track.at(f).expect("H");
+            let a = case.solve(&rail, &inputs).expect("general");
+            let b = case.solve_n(&rail, &inputs).expect("fast");
+            for k in 0..2 {
+                for i in 0..8 {
+                    assert!((a[k].x[i] - b[k].x[i]).norm() <= 1e-12 * a[k].x[i].norm().max(1e-300));
+                }
+                assert!((a[k].w_w - b[k].w_w).norm() <= 1e-12 * a[k].w_w.norm());
+            }
+        }
+    }
+}

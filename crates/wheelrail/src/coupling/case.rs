@@ -79,6 +79,8 @@ pub struct SinglePointCase {
     pub steady: SteadyForces,
     /// The loop's frequency-independent constants.
     pub system: SinglePoint,
+    /// The loop's frequency-independent maps (from `system`).
+    pub maps: single_point::Maps,
 }
 
 impl SinglePointCase {
@@ -152,6 +154,7 @@ impl SinglePointCase {
             hertz,
             contact,
             steady,
+            maps: system.maps(),
             system,
         })
     }
@@ -177,6 +180,23 @@ impl SinglePointCase {
         let law = self.law(rail.freq_hz)?;
         self.system
             .solve(rail.freq_hz, &rail.reference_matrix(), &law, inputs)
+    }
+
+    /// Responses to a fixed number of inputs at the receptance's frequency, without
+    /// allocation (the fast path; equal to [`SinglePointCase::solve`]).
+    pub fn solve_n<const M: usize>(
+        &self,
+        rail: &RailReceptance,
+        inputs: &[Input; M],
+    ) -> Result<[single_point::Response; M]> {
+        let law = self.law(rail.freq_hz)?;
+        self.system.solve_n(
+            &self.maps,
+            rail.freq_hz,
+            &rail.reference_matrix(),
+            &law,
+            inputs,
+        )
     }
 
     /// The deck's Δ and ψ as separate inputs: [(Δ, 0), (0, ψ)].
@@ -263,7 +283,13 @@ impl TwoPointCase {
     pub fn wear(&self, rail: &RailReceptance) -> Result<([[Complex64; 2]; 2], WearModes)> {
         let one = Complex64::new(1.0, 0.0);
         let zero = Complex64::new(0.0, 0.0);
-        let r = self.solve(rail, &[[one, zero], [zero, one]])?;
+        let laws = self.laws(rail.freq_hz)?;
+        let r = self.system.solve_n(
+            rail.freq_hz,
+            &rail.reference_matrix(),
+            &laws,
+            &[[one, zero], [zero, one]],
+        )?;
         let p = [[r[0].w_w[0], r[1].w_w[0]], [r[0].w_w[1], r[1].w_w[1]]];
         Ok((p, wear_modes(p)))
     }

@@ -74,6 +74,30 @@ pub struct SinglePoint {
     pub fixed_contact: bool,
 }
 
+/// The frequency-independent parts of the loop's linear maps: the rail-load map L_f and
+/// the creepage map Ξ(s) = Ξ0 + s·Ξ1 (coupling.md §2.2–2.3). Computed once per case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Maps {
+    /// L_f (3×8): [T′, N′, M′] = L_f·x.
+    pub load: [[Complex64; N]; 3],
+    /// Ξ0 (3×8), the part of Ξ independent of s.
+    pub creep0: [[Complex64; N]; 3],
+    /// Ξ1 (3×8), the coefficient of s.
+    pub creep1: [[Complex64; N]; 3],
+}
+
+impl Maps {
+    fn creep(&self, s: Complex64) -> [[Complex64; N]; 3] {
+        let mut m = self.creep0;
+        for (row, r1) in m.iter_mut().zip(self.creep1.iter()) {
+            for (v, v1) in row.iter_mut().zip(r1.iter()) {
+                *v += s * v1;
+            }
+        }
+        m
+    }
+}
+
 /// A ripple input (complex amplitudes; phases relative to the input).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Input {
@@ -188,6 +212,25 @@ impl SinglePoint {
         m
     }
 
+    /// The frequency-independent maps of this loop (compute once, reuse per frequency).
+    pub fn maps(&self) -> Maps {
+        let zero = Complex64::new(0.0, 0.0);
+        let one = Complex64::new(1.0, 0.0);
+        let c0 = self.creepage_map(zero);
+        let c1 = self.creepage_map(one);
+        let mut creep1 = c1;
+        for (r1, r0) in creep1.iter_mut().zip(c0.iter()) {
+            for (v1, v0) in r1.iter_mut().zip(r0.iter()) {
+                *v1 -= v0;
+            }
+        }
+        Maps {
+            load: self.load_map(),
+            creep0: c0,
+            creep1,
+        }
+    }
+
     /// The system matrix A(s) for rail receptance `h_r` (3×3, w2 w3 φ ← T N M, at R) and
     /// contact law `law`, both evaluated at the same s (coupling.md §2.4).
     pub fn system(
@@ -196,12 +239,23 @@ impl SinglePoint {
         h_r: &[[Complex64; 3]; 3],
         law: &LinearisedLaw,
     ) -> [[Complex64; N]; N] {
+        self.system_with(&self.maps(), s, h_r, law)
+    }
+
+    /// [`SinglePoint::system`] with precomputed [`Maps`].
+    pub fn system_with(
+        &self,
+        maps: &Maps,
+        s: Complex64,
+        h_r: &[[Complex64; 3]; 3],
+        law: &LinearisedLaw,
+    ) -> [[Complex64; N]; N] {
         let (sa, ca) = self.location_rad.sin_cos();
         let rho = self.profile_radius_m;
         let k = self.conformity;
         let kh = self.hertz_stiffness_n_per_m;
-        let lf = self.load_map();
-        let xi = self.creepage_map(s);
+        let lf = &maps.load;
+        let xi = maps.creep(s);
         let mut a = [[Z; N]; N];
         // rows 0–2: u − H_R L_f x = 0
         for i in 0..3 {
@@ -260,7 +314,8 @@ impl SinglePoint {
         inputs: &[Input],
     ) -> Result<Vec<Response>> {
         let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * freq_hz);
-        let a = self.system(s, h_r, law);
+        let maps = self.maps();
+        let a = self.system_with(&maps, s, h_r, law);
         // Rows 5–7 are the explicit law (identity on Q′): solve the 5×5 Schur complement.
         let rhs: Vec<[Complex64; 5]> = inputs
             .iter()
@@ -273,13 +328,46 @@ impl SinglePoint {
             what: "single-point closed loop",
             freq_hz,
         })?;
-        Ok(xs.into_iter().map(|x| self.response(s, x)).collect())
+        Ok(xs
+            .into_iter()
+            .map(|x| self.response_with(&maps, s, x))
+            .collect())
+    }
+
+    /// Solve at `freq_hz` for a fixed number of inputs, without allocation, with
+    /// precomputed [`Maps`] (the fast path of sweeps; same results as [`SinglePoint::solve`]).
+    pub fn solve_n<const M: usize>(
+        &self,
+        maps: &Maps,
+        freq_hz: f64,
+        h_r: &[[Complex64; 3]; 3],
+        law: &LinearisedLaw,
+        inputs: &[Input; M],
+    ) -> Result<[Response; M]> {
+        let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * freq_hz);
+        let a = self.system_with(maps, s, h_r, law);
+        let rhs = inputs.map(|inp| {
+            let b = self.rhs(&inp);
+            [b[0], b[1], b[2], b[3], b[4]]
+        });
+        let xs = crate::numerics::linalg::solve_identity_tail_n::<N, 5, M>(&a, &rhs).ok_or(
+            Error::Singular {
+                what: "single-point closed loop",
+                freq_hz,
+            },
+        )?;
+        Ok(xs.map(|x| self.response_with(maps, s, x)))
     }
 
     /// Derived outputs of a solution x at s (coupling.md §2.5, §4).
     pub fn response(&self, s: Complex64, x: [Complex64; N]) -> Response {
-        let xi = self.creepage_map(s);
-        let lf = self.load_map();
+        self.response_with(&self.maps(), s, x)
+    }
+
+    /// [`SinglePoint::response`] with precomputed [`Maps`].
+    pub fn response_with(&self, maps: &Maps, s: Complex64, x: [Complex64; N]) -> Response {
+        let xi = maps.creep(s);
+        let lf = &maps.load;
         let creepage = [0, 1, 2].map(|i| xi[i].iter().zip(x.iter()).map(|(a, b)| a * b).sum());
         let rail_load = [0, 1, 2].map(|i| lf[i].iter().zip(x.iter()).map(|(a, b)| a * b).sum());
         let v = self.speed_m_s;

@@ -175,6 +175,30 @@ impl TwoPointLoop {
         Ok(xs.into_iter().map(|x| self.response(s, x)).collect())
     }
 
+    /// Solve for a fixed number of (Δ_A, Δ_B) pairs without allocation (same results as
+    /// [`TwoPointLoop::solve`]).
+    pub fn solve_n<const M: usize>(
+        &self,
+        freq_hz: f64,
+        h_r: &[[Complex64; 3]; 3],
+        laws: &[LinearisedLaw; 2],
+        inputs: &[[Complex64; 2]; M],
+    ) -> Result<[Response; M]> {
+        let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * freq_hz);
+        let a = self.system(s, h_r, laws);
+        let rhs = inputs.map(|d| {
+            let b = self.rhs(d);
+            [b[0], b[1], b[2], b[3], b[4]]
+        });
+        let xs = crate::numerics::linalg::solve_identity_tail_n::<N, 5, M>(&a, &rhs).ok_or(
+            Error::Singular {
+                what: "two-point closed loop",
+                freq_hz,
+            },
+        )?;
+        Ok(xs.map(|x| self.response(s, x)))
+    }
+
     /// Derived outputs of a solution x.
     pub fn response(&self, s: Complex64, x: [Complex64; N]) -> Response {
         let lf = self.load_rows();

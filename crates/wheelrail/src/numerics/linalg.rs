@@ -164,6 +164,27 @@ pub fn solve_identity_tail<const N: usize, const K: usize>(
     )
 }
 
+/// [`solve_identity_tail`] for a fixed number M of right-hand sides, on the stack.
+pub fn solve_identity_tail_n<const N: usize, const K: usize, const M: usize>(
+    a: &[[Complex64; N]; N],
+    rhs: &[[Complex64; K]; M],
+) -> Option<[[Complex64; N]; M]> {
+    let lu = Lu::new(schur_identity_tail::<N, K>(a))?;
+    let mut out = [[Complex64::new(0.0, 0.0); N]; M];
+    for (x, b) in out.iter_mut().zip(rhs.iter()) {
+        let x1 = lu.solve(b);
+        x[..K].copy_from_slice(&x1);
+        for m in K..N {
+            let mut v = Complex64::new(0.0, 0.0);
+            for j in 0..K {
+                v -= a[m][j] * x1[j];
+            }
+            x[m] = v;
+        }
+    }
+    Some(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

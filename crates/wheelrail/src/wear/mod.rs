@@ -143,7 +143,7 @@ pub fn growth_map(
                 rotation_rad: p.rotation_rad,
             };
             rail.iter()
-                .map(|r| Ok(case.solve(r, &[both])?[0].w_w.re))
+                .map(|r| Ok(case.solve_n(r, &[both])?[0].w_w.re))
                 .collect::<crate::Result<Vec<f64>>>()
         })
         .collect()
