@@ -1,4 +1,9 @@
-//! Print the evaluated check table (markdown) and the runtime.
+//! Print the evaluated check table (markdown) and the runtime of `evaluate_all()`.
+//! `-v` also prints every check's named numbers.
+fn cell(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
 fn main() {
     let t = std::time::Instant::now();
     let checks = wheelrail_checks::evaluate_all();
@@ -7,9 +12,17 @@ fn main() {
     println!("| id | paper | ours | status | reason |");
     println!("|---|---|---|---|---|");
     for c in &checks {
+        let status = match c.status {
+            wheelrail_checks::Status::Pass => "Pass",
+            wheelrail_checks::Status::KnownDeviation => "**KnownDeviation**",
+        };
         println!(
-            "| {} | {} | {} | {:?} | {} |",
-            c.id, c.paper, c.ours, c.status, c.reason
+            "| {} | {} | {} | {} | {} |",
+            c.id,
+            cell(&c.paper),
+            cell(&c.ours),
+            status,
+            cell(&c.reason)
         );
         if verbose {
             for (k, v) in &c.numbers {

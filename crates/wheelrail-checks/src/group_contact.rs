@@ -437,7 +437,7 @@ fn c6(ctx: &Ctx) -> Check {
                     "Δ-only input hardly moves the contact".into()
                 } else {
                     format!(
-                        "Δ-only P′ (10 kN at 2 kHz) drives the rail laterally/in roll through the creep coupling (creep law removed: max {} mm; α = 0: {} mm), amplified ×K in θ near the 1650 Hz cut-on",
+                        "the Δ-driven P′ (7–11 kN above 1 kHz) loads the rail laterally and in roll through the α-projection (T′ = −P′ sin α, M′ = y0 N′; creep law removed: max {} mm) and through Q′ (α = 0: {} mm), and θ = K(…) amplifies that ×K near the 1650 Hz cut-on; below ≈ 900 Hz the claim holds",
                         g3(rz), g3(ra)
                     )
                 },
@@ -1663,6 +1663,13 @@ fn c24(ctx: &Ctx) -> Check {
     )
 }
 
+/// ASCII name of a response label, for [`Check::numbers`].
+pub(crate) fn ascii_name(name: &str) -> String {
+    name.replace('′', "")
+        .replace('φ', "phi")
+        .replace('θ', "theta")
+}
+
 /// Smallest prominence (peak over the higher bounding minimum) counted as a peak.
 pub(crate) const PEAK_PROMINENCE: f64 = 1.05;
 
@@ -1725,6 +1732,7 @@ fn c25(ctx: &Ctx) -> Check {
                 if !c.ok {
                     nbad += 1.0;
                 }
+                n.put(format!("{}_ok", ascii_name(name)), f64::from(u8::from(c.ok)));
                 all_ok &= c.ok;
                 det.extend(c.detail);
             }

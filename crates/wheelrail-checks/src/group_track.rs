@@ -95,7 +95,7 @@ fn alias(prior: &[Check], id: &str, claim: &str, paper_text: &str, of: &[&str]) 
             .iter()
             .map(|c| format!("{}: {}", c.id, c.ours))
             .collect::<Vec<_>>()
-            .join(" | "),
+            .join(" // "),
         tolerance: format!(
             "evaluated by {} (same numbers, same tolerances)",
             of.join(", ")

@@ -1,9 +1,11 @@
 //! contact.md §7.5: the two-point model (C32–C40).
 
 use num_complex::Complex64;
+use wheelrail::contact::transient::{brush_factors, reduced_frequency};
 use wheelrail::coupling::case::ContactModel;
 use wheelrail::coupling::two_point::Response as TwoResponse;
-use wheelrail::params::Model;
+use wheelrail::params::{Model, SpinReference};
+use wheelrail::wear::wear_modes;
 
 use crate::ctx::{
     band, deg, fraction, median, paper, reference, sign_label, signed, wrap_deg, Ctx, TwoSweep,
@@ -166,7 +168,7 @@ fn c33(ctx: &Ctx) -> Check {
                 reason: if pass {
                     format!("met by {}: both models load the same rail with the same net ripple", list(&ok))
                 } else {
-                    "w3 is identical and φ within 21 % (κH = 1), but w2 is 0.5–0.6× the single point's: w2 is set by the small lateral load (−τP0θ_n − Q′y in the single point), which the fixed two-point contact lacks".into()
+                    "w3 is identical, but φ (×0.79 at κH = 1, ×0.46 at κH = 2) and w2 (×0.5–0.6) are smaller: the fixed points resist the roll by the soft differential Hertz load y_i P′_i instead of the migrating steady load P0ρθ, and have no tilted-load lateral term −τP0θ_n".into()
                 },
                 numbers: n.0,
             })
@@ -430,7 +432,7 @@ fn c37(ctx: &Ctx) -> Check {
                 ours: parts.join("; "),
                 pass,
                 reason: if pass {
-                    format!("met by {}: the Hertz pair's roll stiffness k·AB²/2 is ≈ 10× softer than the rail's 1/|H44|, its vertical stiffness 2k ≈ 10× stiffer than 1/|H33| below 500 Hz", list(&ok))
+                    format!("met by {}: the Hertz pair is soft in roll and stiff vertically compared with the rail (T17); the vertical share passes 50 % only above ≈ 550–750 Hz", list(&ok))
                 } else {
                     "the inputs are not shared as Part 2 §2.2.2 says (see ours)".into()
                 },
@@ -552,15 +554,26 @@ fn c39(ctx: &Ctx) -> Check {
             n.put("shape_fraction_xix0_zero", f0);
             n.put("disp_ratio_median_xix0_zero", d0);
             n.put("rot_ratio_median_xix0_zero", r0);
+            // and with ξx0 referred to C instead of the AB midpoint (contact.md §5.2)
+            let mut cc = Vec::new();
+            for sg in [(1.0, -1.0), (-1.0, -1.0)] {
+                let mut mc = signed(&reference(), sg);
+                mc.two_point.spin_reference = SpinReference::ContactCentre;
+                let sc = ctx.two_sweep(&mc)?;
+                let (_, _, rc) = mode_shape_fraction(&sc);
+                cc.push(n.put(format!("rot_ratio_median_contact_centre{}", sign_label(sg)), rc));
+            }
             let pass = !ok.is_empty();
             let okr: Vec<&str> = ok.iter().map(String::as_str).collect();
             Ok(Outcome {
                 ours: format!(
-                    "{}; with ξx0 = 0: {:.0} %, {:.2}/{:.2}",
+                    "{}; with ξx0 = 0: {:.0} %, {:.2}/{:.2}; ξx0 referred to C: rotation |ratio| {:.2} (+,−), {:.2} (−,−)",
                     parts.join("; "),
                     100.0 * f0,
                     d0,
-                    r0
+                    r0,
+                    cc[0],
+                    cc[1]
                 ),
                 pass,
                 reason: if pass {
@@ -621,15 +634,58 @@ fn c40(ctx: &Ctx) -> Check {
                     ));
                 }
             }
+            // diagnosis: give the load term the brush transient lag R_A(κ) (not in the model)
+            let m = reference();
+            let s = ctx.two_sweep(&m)?;
+            let rails = ctx.rails(&m)?;
+            let one = Complex64::new(1.0, 0.0);
+            let zero = Complex64::new(0.0, 0.0);
+            let mut neg_lag = Vec::new();
+            for (i, rail) in rails.iter().enumerate() {
+                if s.f[i] < 1300.0 {
+                    continue;
+                }
+                let mut laws = s.case.laws(rail.freq_hz)?;
+                for (p, law) in laws.iter_mut().enumerate() {
+                    let a = s.case.contact.points[p].law.hertz.a_m;
+                    let k = reduced_frequency(rail.freq_hz, a, m.operating.speed_m_s)?;
+                    let (ra, _) = brush_factors(k)?;
+                    for t in law.load_term.iter_mut() {
+                        *t *= ra;
+                    }
+                }
+                let r = s.case.system.solve(
+                    rail.freq_hz,
+                    &rail.reference_matrix(),
+                    &laws,
+                    &[[one, zero], [zero, one]],
+                )?;
+                if r.len() == 2 {
+                    let pm = [[r[0].w_w[0], r[1].w_w[0]], [r[0].w_w[1], r[1].w_w[1]]];
+                    let md = wear_modes(pm);
+                    // the rotation mode is the one with the larger |λ| (≈ 100× the other)
+                    let rot = if md.eigenvalues[0].norm() > md.eigenvalues[1].norm() {
+                        md.eigenvalues[0]
+                    } else {
+                        md.eigenvalues[1]
+                    };
+                    neg_lag.push(rot.re < 0.0);
+                }
+            }
+            let fl = n.put("rot_re_negative_above_1300_with_lagged_load_term", fraction(&neg_lag));
             let pass = !ok.is_empty();
             let okr: Vec<&str> = ok.iter().map(String::as_str).collect();
             Ok(Outcome {
-                ours: parts.join("; "),
+                ours: format!(
+                    "{}; diagnostic, load term lagged by R_A: rotation Re λ < 0 at {:.0} % above 1300 Hz",
+                    parts.join("; "),
+                    100.0 * fl
+                ),
                 pass,
                 reason: if pass {
                     format!("met by {}", list(&okr))
                 } else {
-                    "the rotation mode never turns negative: its eigenvalue ≈ (k/2)Σ c_i, c_i = −V ξx,i0 ∂Q_x,i/∂P > 0, is quasi-static (the low-spin load term has no transient lag); the displacement mode's Re λ changes sign (see ours)".into()
+                    "the rotation mode never turns negative: its eigenvalue ≈ (k/2)Σ c_i, c_i = −V ξx,i0 ∂Q_x,i/∂P > 0, is quasi-static (the low-spin load term has no transient lag, and even lagged by R_A it stays positive to 2.5 kHz); the displacement mode's Re λ (≈ 1 % of the rotation mode's) changes sign (see ours)".into()
                 },
                 numbers: n.0,
             })

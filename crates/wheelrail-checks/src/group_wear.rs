@@ -245,15 +245,23 @@ fn c28(ctx: &Ctx) -> Check {
                             .collect::<Vec<_>>(),
                     );
                     n.put(format!("increasing_with_k_{pname}{l}"), inc);
+                    n.put(format!("negative_points_{pname}{l}"), neg as f64);
                     // the claim presupposes a growth region: a map with no Re W′ < 0 does not meet it
                     if neg > 0 && lowk >= 1.0 && highf >= 0.5 && inc >= 0.9 {
                         ok.push(format!("{pname} {l}"));
                     }
+                    let region = if neg == 0 {
+                        "none".to_string()
+                    } else {
+                        format!(
+                            "{neg} of {total} points ({:.1} %; {:.0} % of them at K ≤ 30, {:.0} % above 1 kHz)",
+                            100.0 * fneg,
+                            100.0 * lowk,
+                            100.0 * highf
+                        )
+                    };
                     parts.push(format!(
-                        "{pname} {l}: Re W′<0 at {:.0} % of the map ({:.0} % of it at K ≤ 30, {:.0} % above 1 kHz); rises with K at {:.0} % of f",
-                        100.0 * fneg,
-                        100.0 * lowk,
-                        100.0 * highf,
+                        "{pname} {l}: Re W′ < 0 at {region}; rises with K at {:.0} % of f",
                         100.0 * inc
                     ));
                 }
@@ -264,7 +272,7 @@ fn c28(ctx: &Ctx) -> Check {
                 ours: parts.join("; "),
                 pass,
                 reason: if pass {
-                    format!("met by {}", list(&okr))
+                    format!("met by {}: Re W′ rises with K at every frequency for every sign; only with ξx0 < 0, ξy0 > 0 is the growth region confined to low K and high f (a few points); with ξx0 > 0 it covers most of the map, with (−,−) it is empty", list(&okr))
                 } else {
                     "Re W′ rises with K at every frequency for every sign, but the growth region is never confined to low K: with ξx0 > 0 it covers 56–82 % of the map (the longitudinal terms −V(Q_x0ξ′x + Q′xξx0) < 0 grow with K too), with ξx0 < 0 it is empty".into()
                 },
@@ -330,7 +338,7 @@ fn c29(ctx: &Ctx) -> Check {
                 reason: if pass {
                     format!("met by {}", list(&okr))
                 } else {
-                    "no combination has Re W′ ≈ 0 below 1200 Hz with the deepening at low K and high f (see ours)".into()
+                    "below 1200 Hz Re W′ is not ≈ 0 for any sign (13–66 % of the map's largest |Re W′|): the oscillating spin-moment term −V M′z ξs0 (M′z from the P′-driven contact-size change) grows with K and deepens near 800 Hz at K = 100 already at the full ξy0 — Fig 7c's pattern; the deepest point is at low K near 1650 Hz only for ξy0 > 0 (see ours)".into()
                 },
                 numbers: n.0,
             })
@@ -464,7 +472,7 @@ fn c31(ctx: &Ctx) -> Check {
                 reason: if pass {
                     format!("met by {}", list(&okr))
                 } else {
-                    "no combination decays below 1300 Hz and grows above (see ours)".into()
+                    "the sign of ξx0 decides: with ξx0 < 0 ψ ripples are suppressed at every frequency (no growth above 1300 Hz), with ξx0 > 0 the longitudinal terms make Re W′ < 0 over much of the band below 1300 Hz too; closest is paper-1997 (+,−): decays at 78 % below, grows at 24 % above 1300 Hz".into()
                 },
                 numbers: n.0,
             })

@@ -77,7 +77,10 @@ impl Check {
 /// The ids that currently evaluate to [`Status::KnownDeviation`], each documented in
 /// `docs/model/deviations.md`. The acceptance test asserts that [`evaluate_all`] marks
 /// exactly these, so that a silent change of status fails CI.
-pub const DOCUMENTED_DEVIATIONS: &[&str] = &[];
+pub const DOCUMENTED_DEVIATIONS: &[&str] = &[
+    "C4", "C5", "C6", "C7", "C12", "C16", "C23", "C24", "C25", "C29", "C31", "C33", "C35", "C39",
+    "C40", "T6", "T8", "T9", "T11", "T12", "T13", "T15", "T18",
+];
 
 /// Evaluate every check of contact.md §7 (C1–C45) and track.md §7 (T1–T22), in order.
 pub fn evaluate_all() -> Vec<Check> {
