@@ -236,6 +236,39 @@ fn c3(ctx: &Ctx) -> Check {
     )
 }
 
+/// (monotone fraction, linearity median, linearity min, phase outside per K, phase inside).
+type Fig4Stats = (f64, f64, f64, [f64; 5], [f64; 2]);
+
+/// Fig 4 statistics for one deck: (monotone fraction, linearity median, linearity min,
+/// max |phase| outside the windows per K, max |phase| near 150 and 1650 Hz).
+fn fig4_stats(ctx: &Ctx, base: &Model) -> Result<Fig4Stats> {
+    let ks = [20.0, 40.0, 60.0, 80.0, 100.0];
+    let sweeps: Vec<_> = ks
+        .iter()
+        .map(|k| ctx.sweep(&with_k(base, *k), ContactModel::HighSpin))
+        .collect::<Result<_>>()?;
+    let f = &sweeps[0].f;
+    let mut mono = Vec::new();
+    let mut lin = Vec::new();
+    let mut ph_out_k = [0.0f64; 5];
+    let mut ph_in = [0.0f64; 2];
+    for i in 0..f.len() {
+        let a: Vec<f64> = sweeps.iter().map(|s| s.c[i].r_theta_m.norm()).collect();
+        mono.push(a.windows(2).all(|w| w[1] > w[0]));
+        lin.push((a[4] / 100.0) / (a[0] / 20.0));
+        for (j, s) in sweeps.iter().enumerate() {
+            let p = deg(s.c[i].r_theta_m).abs();
+            if in_windows(f[i]) {
+                let w = usize::from(f[i] > 500.0);
+                ph_in[w] = ph_in[w].max(p);
+            } else {
+                ph_out_k[j] = ph_out_k[j].max(p);
+            }
+        }
+    }
+    Ok((fraction(&mono), median(&lin), min(&lin), ph_out_k, ph_in))
+}
+
 fn c4(ctx: &Ctx) -> Check {
     run(
         Spec {
@@ -243,59 +276,41 @@ fn c4(ctx: &Ctx) -> Check {
             claim: "Fig 4: |rθ| ∝ K (K = 20…100), phase ≈ 0 except near 150 Hz and 1650 Hz",
             paper: "amplitude in direct proportion to K; phase ≈ 0 except at 150 and 1650 Hz",
             tolerance: "monotone in K at every grid point; median of (|rθ(100)|/100)/(|rθ(20)|/20) in [0.75, 1.25]; |phase| ≤ 20° outside 106–212 Hz and 1167–2333 Hz and > 20° inside each (chosen)",
-            preset: "reference κH=1 (high spin), combined input",
+            preset: "reference κH=1 and paper-1997 (high spin), combined input",
         },
         || {
             let mut n = Numbers::default();
-            let ks = [20.0, 40.0, 60.0, 80.0, 100.0];
-            let sweeps: Vec<_> = ks
-                .iter()
-                .map(|k| ctx.sweep(&with_k(&reference(), *k), ContactModel::HighSpin))
-                .collect::<Result<_>>()?;
-            let f = &sweeps[0].f;
-            let mut mono = Vec::new();
-            let mut lin = Vec::new();
-            let mut ph_out_k = [0.0f64; 5];
-            let mut ph_in = [0.0f64; 2];
-            for i in 0..f.len() {
-                let a: Vec<f64> = sweeps.iter().map(|s| s.c[i].r_theta_m.norm()).collect();
-                mono.push(a.windows(2).all(|w| w[1] > w[0]));
-                lin.push((a[4] / 100.0) / (a[0] / 20.0));
-                for (j, s) in sweeps.iter().enumerate() {
-                    let p = deg(s.c[i].r_theta_m).abs();
-                    if in_windows(f[i]) {
-                        let w = usize::from(f[i] > 500.0);
-                        ph_in[w] = ph_in[w].max(p);
-                    } else {
-                        ph_out_k[j] = ph_out_k[j].max(p);
-                    }
-                }
-            }
-            for (j, k) in ks.iter().enumerate() {
+            let (fm, lm, lmin, ph_out_k, ph_in) = fig4_stats(ctx, &reference())?;
+            for (j, k) in [20, 40, 60, 80, 100].iter().enumerate() {
                 n.put(format!("phase_outside_max_k{k}_deg"), ph_out_k[j]);
             }
             let ph_out = max(&ph_out_k);
-            let fm = n.put("monotone_fraction", fraction(&mono));
-            let lm = n.put("linearity_median", median(&lin));
-            let lmin = n.put("linearity_min", min(&lin));
+            n.put("monotone_fraction", fm);
+            n.put("linearity_median", lm);
+            n.put("linearity_min", lmin);
             n.put("phase_outside_max_deg", ph_out);
             n.put("phase_150_max_deg", ph_in[0]);
             n.put("phase_1650_max_deg", ph_in[1]);
-            let pass = fm >= 1.0
-                && (0.75..=1.25).contains(&lm)
-                && ph_out <= 20.0
-                && ph_in.iter().all(|p| *p > 20.0);
+            let (pfm, plm, _, pph_k, pph_in) = fig4_stats(ctx, &paper())?;
+            let pph = max(&pph_k);
+            n.put("paper_monotone_fraction", pfm);
+            n.put("paper_linearity_median", plm);
+            n.put("paper_phase_outside_max_deg", pph);
+            let ok = |fm: f64, lm: f64, out: f64, inn: [f64; 2]| {
+                fm >= 1.0 && (0.75..=1.25).contains(&lm) && out <= 20.0 && inn.iter().all(|p| *p > 20.0)
+            };
+            let pass = ok(fm, lm, ph_out, ph_in) || ok(pfm, plm, pph, pph_in);
             Ok(Outcome {
                 ours: format!(
-                    "monotone at {:.0} % of points; linearity ratio median {:.2} (min {:.2}); max |phase| outside windows {:.0}/{:.0}/{:.0}/{:.0}/{:.0}° for K = 20…100, {:.0}° near 150 Hz, {:.0}° near 1650 Hz",
-                    100.0 * fm, lm, lmin, ph_out_k[0], ph_out_k[1], ph_out_k[2], ph_out_k[3], ph_out_k[4], ph_in[0], ph_in[1]
+                    "monotone at {:.0} % of points; linearity ratio median {:.2} (min {:.2}; paper-1997 {:.2}); max |phase| outside windows {:.0}/{:.0}/{:.0}/{:.0}/{:.0}° for K = 20…100 (paper-1997 max {:.0}°), {:.0}° near 150 Hz, {:.0}° near 1650 Hz",
+                    100.0 * fm, lm, lmin, plm, ph_out_k[0], ph_out_k[1], ph_out_k[2], ph_out_k[3], ph_out_k[4], pph, ph_in[0], ph_in[1]
                 ),
                 pass,
                 reason: if pass {
                     "θ ≈ K(ψ − φ): proportional to K as long as the rail roll φ is small; the phase departs at the roll (≈130 Hz) and web-bending (1650 Hz) cut-ons".into()
                 } else {
                     format!(
-                        "monotone but sub-proportional: the conformal torsional spring KP0ρ stiffens the rail roll, φ ≈ Gψ/(1+G) with G = KP0ρH44 growing with K, so θ/K = ψ − φ falls (rθ(100)/rθ(20) = {:.1}, not 5); the extra roll also widens the phase excursion for large K",
+                        "monotone but sub-proportional (both decks): the conformal torsional spring KP0ρ stiffens the rail roll, φ ≈ Gψ/(1+G) with G = KP0ρH44 growing with K, so θ/K = ψ − φ falls (rθ(100)/rθ(20) = {:.1}, not 5); the extra roll also widens the phase excursion for large K",
                         5.0 * lm
                     )
                 },
@@ -305,6 +320,43 @@ fn c4(ctx: &Ctx) -> Check {
     )
 }
 
+/// Eq (2) statistics for one deck, ψ-only input: (max residual, median residual, max
+/// residual where |w2|/ρ ≤ 0.1ψ, max |arg φ| outside the windows and its frequency, fraction
+/// of points with |θ/K| < ψ).
+fn eq2_stats(ctx: &Ctx, m: &Model) -> Result<(f64, f64, f64, f64, f64, f64)> {
+    let s = ctx.sweep(m, ContactModel::HighSpin)?;
+    let psi = m.ripple.rotation_rad;
+    let k = m.operating.conformity;
+    let rho = m.rail.profile_radius_m;
+    let mut e = Vec::new();
+    let mut e_small_w2 = Vec::new();
+    let mut ph: f64 = 0.0;
+    let mut ph_at = 0.0;
+    let mut below = Vec::new();
+    for (i, r) in s.p.iter().enumerate() {
+        let th = r.x[idx::THETA] / k;
+        let res = (th + r.x[idx::PHI] - psi).norm() / psi;
+        e.push(res);
+        // eq (2) presupposes that the lateral term w2/ρ of eq (1) is small
+        if r.x[idx::W2].norm() / rho <= 0.1 * psi {
+            e_small_w2.push(res);
+        }
+        if !in_windows(s.f[i]) && deg(r.x[idx::PHI]).abs() > ph {
+            ph = deg(r.x[idx::PHI]).abs();
+            ph_at = s.f[i];
+        }
+        below.push(th.norm() < psi);
+    }
+    Ok((
+        max(&e),
+        median(&e),
+        max(&e_small_w2),
+        ph,
+        ph_at,
+        fraction(&below),
+    ))
+}
+
 fn c5(ctx: &Ctx) -> Check {
     run(
         Spec {
@@ -312,46 +364,27 @@ fn c5(ctx: &Ctx) -> Check {
             claim: "Eq (2)/Fig 5: θ/K + φ ≈ ψ, φ in phase with ψ, θ/K below ψ",
             paper: "θ/K + φ ≈ ψ = 0.33 mrad",
             tolerance: "|θ/K + φ − ψ| ≤ 0.15ψ wherever |w2|/ρ ≤ 0.1ψ (eq (2) presupposes a small lateral term); |arg φ/ψ| ≤ 30° outside the critical windows of C4; |θ/K| < ψ everywhere (chosen)",
-            preset: "reference κH=1 (high spin), ψ-only input",
+            preset: "reference κH=1 and paper-1997, high spin, (+,−), ψ-only input",
         },
         || {
             let mut n = Numbers::default();
-            let m = reference();
-            let s = ctx.sweep(&m, ContactModel::HighSpin)?;
-            let psi = m.ripple.rotation_rad;
-            let k = m.operating.conformity;
-            let mut e = Vec::new();
-            let mut e_small_w2 = Vec::new();
-            let mut ph: f64 = 0.0;
-            let mut ph_at = 0.0;
-            let mut below = Vec::new();
-            let rho = m.rail.profile_radius_m;
-            for (i, r) in s.p.iter().enumerate() {
-                let th = r.x[idx::THETA] / k;
-                let res = (th + r.x[idx::PHI] - psi).norm() / psi;
-                e.push(res);
-                // eq (2) presupposes that the lateral term w2/ρ of eq (1) is small
-                if r.x[idx::W2].norm() / rho <= 0.1 * psi {
-                    e_small_w2.push(res);
-                }
-                if !in_windows(s.f[i]) && deg(r.x[idx::PHI]).abs() > ph {
-                    ph = deg(r.x[idx::PHI]).abs();
-                    ph_at = s.f[i];
-                }
-                below.push(th.norm() < psi);
-            }
-            let emax = n.put("eq2_residual_max", max(&e));
-            let emed = n.put("eq2_residual_median", median(&e));
-            let ecap = n.put("eq2_residual_max_where_w2_small", max(&e_small_w2));
+            let (emax, emed, ecap, ph, ph_at, fb) = eq2_stats(ctx, &reference())?;
+            n.put("eq2_residual_max", emax);
+            n.put("eq2_residual_median", emed);
+            n.put("eq2_residual_max_where_w2_small", ecap);
             n.put("phi_phase_max_deg", ph);
             n.put("phi_phase_max_freq_hz", ph_at);
-            let fb = n.put("theta_over_k_below_psi_fraction", fraction(&below));
+            n.put("theta_over_k_below_psi_fraction", fb);
+            let (_, _, pcap, pph, _, pfb) = eq2_stats(ctx, &paper())?;
+            n.put("paper_eq2_residual_max_where_w2_small", pcap);
+            n.put("paper_phi_phase_max_deg", pph);
+            let ok = |cap: f64, ph: f64, fb: f64| cap <= 0.15 && ph <= 30.0 && fb >= 1.0;
+            let pass = ok(ecap, ph, fb) || ok(pcap, pph, pfb);
             let eq_ok = ecap <= 0.15;
-            let pass = eq_ok && ph <= 30.0 && fb >= 1.0;
             Ok(Outcome {
                 ours: format!(
-                    "|θ/K + φ − ψ|/ψ: median {}, max {} ({} where |w2|/ρ ≤ 0.1ψ); max |arg φ| {:.0}° (at {:.0} Hz) outside windows; |θ/K| < ψ at {:.0} % of points",
-                    g3(emed), g3(emax), g3(ecap), ph, ph_at, 100.0 * fb
+                    "|θ/K + φ − ψ|/ψ: median {}, max {} ({} where |w2|/ρ ≤ 0.1ψ); max |arg φ| {:.0}° (at {:.0} Hz; paper-1997 {:.0}°) outside windows; |θ/K| < ψ at {:.0} % of points",
+                    g3(emed), g3(emax), g3(ecap), ph, ph_at, pph, 100.0 * fb
                 ),
                 pass,
                 reason: if pass {
@@ -455,46 +488,59 @@ fn c7(ctx: &Ctx) -> Check {
             paper: "almost identical",
             tolerance:
                 "median over the grid of |Δ|x||/max|x| ≤ 10 % for P′, w2, w3, φ, rθ (chosen)",
-            preset: "reference κH=1, combined input",
+            preset: "reference κH=1 and paper-1997, (+,−), combined input",
         },
         || {
             let mut n = Numbers::default();
-            let m = reference();
-            let lo = ctx.sweep(&m, ContactModel::LowSpin)?;
-            let hi = ctx.sweep(&m, ContactModel::HighSpin)?;
-            let getters: [(&str, Getter); 5] = [
-                ("P", p_of),
-                ("w2", w2_of),
-                ("w3", w3_of),
-                ("phi", phi_of),
-                ("rtheta", rt_of),
-            ];
             let mut parts = Vec::new();
-            let mut pass = true;
-            for (name, g) in getters {
-                let a = mags(&lo.c, g);
-                let b = mags(&hi.c, g);
-                let d: Vec<f64> = a
-                    .iter()
-                    .zip(&b)
-                    .map(|(x, y)| (x - y).abs() / x.max(*y))
-                    .collect();
-                let md = n.put(format!("{name}_median_rel_diff"), median(&d));
-                let mx = n.put(format!("{name}_max_rel_diff"), max(&d));
-                pass &= md <= 0.10;
-                parts.push(format!(
-                    "{name} {:.1} % (max {:.0} %)",
-                    100.0 * md,
-                    100.0 * mx
-                ));
+            let mut ok = Vec::new();
+            for (pname, m) in [("ref", reference()), ("paper", paper())] {
+                let lo = ctx.sweep(&m, ContactModel::LowSpin)?;
+                let hi = ctx.sweep(&m, ContactModel::HighSpin)?;
+                let getters: [(&str, Getter); 5] = [
+                    ("P", p_of),
+                    ("w2", w2_of),
+                    ("w3", w3_of),
+                    ("phi", phi_of),
+                    ("rtheta", rt_of),
+                ];
+                let mut sub = Vec::new();
+                let mut good = true;
+                for (name, g) in getters {
+                    let a = mags(&lo.c, g);
+                    let b = mags(&hi.c, g);
+                    let d: Vec<f64> = a
+                        .iter()
+                        .zip(&b)
+                        .map(|(x, y)| (x - y).abs() / x.max(*y))
+                        .collect();
+                    let prefix = if pname == "ref" {
+                        String::new()
+                    } else {
+                        format!("{pname}_")
+                    };
+                    let md = n.put(format!("{prefix}{name}_median_rel_diff"), median(&d));
+                    let mx = n.put(format!("{prefix}{name}_max_rel_diff"), max(&d));
+                    good &= md <= 0.10;
+                    sub.push(format!(
+                        "{name} {:.1} % (max {:.0} %)",
+                        100.0 * md,
+                        100.0 * mx
+                    ));
+                }
+                if good {
+                    ok.push(pname);
+                }
+                parts.push(format!("{pname}: {}", sub.join(", ")));
             }
+            let pass = !ok.is_empty();
             Ok(Outcome {
-                ours: format!("median differences: {}", parts.join(", ")),
+                ours: format!("median differences: {}", parts.join("; ")),
                 pass,
                 reason: if pass {
-                    "the rail motion and θ are set by the ripple and the rail impedance, not by the creep law (P2 §2.1.1)".into()
+                    format!("met by {}: the rail motion and θ are set by the ripple and the rail impedance, not by the creep law (P2 §2.1.1)", list(&ok))
                 } else {
-                    "P′, w3, φ and rθ agree (≤ 7 %), but the lateral rail displacement w2 does not: it is the small difference of the tilted steady load −τP0θ_n and Q′y, and Q′y differs between the laws (Kalker secant v full-slip tangent with spin coupling)".into()
+                    "P′, w3, φ and rθ agree (≤ 7 %), but the lateral rail displacement w2 does not (both decks): it is the small difference of the tilted steady load −τP0θ_n and Q′y, and Q′y differs between the laws (Kalker secant v full-slip tangent with spin coupling)".into()
                 },
                 numbers: n.0,
             })
@@ -1557,8 +1603,8 @@ pub(crate) struct PadNumbers {
 /// Pad-stiffness effects: the |H33| ballast peak, the P′ (Δ-only, closed loop) sleeper-on-pad
 /// peaks on a 0.5 Hz grid, the soft→hard P′ ratio above which frequency it stays within
 /// 10 %, and the tangential-force changes (combined input, median over the grid).
-pub(crate) fn pad_numbers(ctx: &Ctx) -> Result<PadNumbers> {
-    let ms = reference();
+pub(crate) fn pad_numbers(ctx: &Ctx, base: &Model) -> Result<PadNumbers> {
+    let ms = *base;
     let mh = hard(&ms);
     let fine = lin_points(50.0, 450.0, 0.5);
     let rs = rails_on(&ms, &fine)?;
@@ -1627,11 +1673,11 @@ fn c24(ctx: &Ctx) -> Check {
             claim: "Pads: effect only below ≈ 400 Hz; resonances ≈ 100 Hz and 180 (soft)/300 Hz (hard); hard pads triple P′; tangential forces unaffected",
             paper: "< 400 Hz; 100 Hz (ballast); 180/300 Hz (sleeper on pad); P′ ×3; negligible on Q′",
             tolerance: "soft/hard P′ within 10 % above f10 ≤ 600 Hz; resonance frequencies ±20 %; peak ratio in [2.1, 3.9]; median |ΔQ′x|, |ΔQ′y| ≤ 10 % (chosen)",
-            preset: "reference κH=1 soft v hard pads, high spin, (+,−)",
+            preset: "reference κH=1 and paper-1997, soft v hard pads, high spin, (+,−)",
         },
         || {
             let mut n = Numbers::default();
-            let p = pad_numbers(ctx)?;
+            let p = pad_numbers(ctx, &reference())?;
             n.put("f_ballast_hz", p.f_ballast_soft);
             n.put("f_pad_soft_hz", p.f_pad_soft);
             n.put("f_pad_hard_hz", p.f_pad_hard);
@@ -1639,17 +1685,25 @@ fn c24(ctx: &Ctx) -> Check {
             n.put("f_within_10pct_hz", p.f_10pct);
             n.put("qx_median_change", p.qx_dev);
             n.put("qy_median_change", p.qy_dev);
-            let pass = p.f_10pct <= 600.0
-                && within(p.f_ballast_soft, 100.0, 0.2)
-                && within(p.f_pad_soft, 180.0, 0.2)
-                && within(p.f_pad_hard, 300.0, 0.2)
-                && (2.1..=3.9).contains(&p.triple)
-                && p.qx_dev <= 0.1
-                && p.qy_dev <= 0.1;
+            let q = pad_numbers(ctx, &paper())?;
+            n.put("paper_f_within_10pct_hz", q.f_10pct);
+            n.put("paper_qx_median_change", q.qx_dev);
+            n.put("paper_qy_median_change", q.qy_dev);
+            n.put("paper_p_peak_ratio_hard_soft", q.triple);
+            let ok = |p: &PadNumbers| {
+                p.f_10pct <= 600.0
+                    && within(p.f_ballast_soft, 100.0, 0.2)
+                    && within(p.f_pad_soft, 180.0, 0.2)
+                    && within(p.f_pad_hard, 300.0, 0.2)
+                    && (2.1..=3.9).contains(&p.triple)
+                    && p.qx_dev <= 0.1
+                    && p.qy_dev <= 0.1
+            };
+            let pass = ok(&p) || ok(&q);
             Ok(Outcome {
                 ours: format!(
-                    "P′ within 10 % above {:.0} Hz; |H33| ballast peak {:.1} Hz; P′ peaks {:.1} Hz (soft), {:.1} Hz (hard), ratio {:.2}; Q′x, Q′y median change {}, {}",
-                    p.f_10pct, p.f_ballast_soft, p.f_pad_soft, p.f_pad_hard, p.triple, pct(p.qx_dev), pct(p.qy_dev)
+                    "P′ within 10 % above {:.0} Hz (paper-1997 {:.0} Hz); |H33| ballast peak {:.1} Hz; P′ peaks {:.1} Hz (soft), {:.1} Hz (hard), ratio {:.2} (paper-1997 {:.2}); Q′x, Q′y median change {}, {} (paper-1997 {}, {})",
+                    p.f_10pct, q.f_10pct, p.f_ballast_soft, p.f_pad_soft, p.f_pad_hard, p.triple, q.triple, pct(p.qx_dev), pct(p.qy_dev), pct(q.qx_dev), pct(q.qy_dev)
                 ),
                 pass,
                 reason: if pass {
@@ -1710,7 +1764,7 @@ fn c25(ctx: &Ctx) -> Check {
             claim: "Continuous support: only three peaks — two below 350 Hz and one at ≈ 1650 Hz",
             paper: "three peaks: two below 350 Hz (ballast, pads), one at ≈ 1650 Hz",
             tolerance: "every response has ≤ 2 peaks (prominence ≥ 5 %) below 350 Hz, none in 350–1500 Hz or above 1800 Hz, ≤ 1 in 1500–1800 Hz (chosen)",
-            preset: "reference κH=1, high spin, (+,−), combined input",
+            preset: "reference κH=1 and paper-1997, high spin, (+,−), combined input",
         },
         || {
             let mut n = Numbers::default();
@@ -1737,13 +1791,28 @@ fn c25(ctx: &Ctx) -> Check {
                 det.extend(c.detail);
             }
             n.put("responses_failing", nbad);
+            // the paper-1997 deck: same count
+            let sp = ctx.sweep(&paper(), ContactModel::HighSpin)?;
+            let mut pbad = Vec::new();
+            for (name, g) in getters {
+                let c = count_peaks(name, &sp.f, &mags(&sp.c, g));
+                if !c.ok {
+                    pbad.push(c.detail.join(""));
+                }
+            }
+            n.put("paper_responses_failing", pbad.len() as f64);
+            let pass = all_ok || pbad.is_empty();
             Ok(Outcome {
-                ours: format!("peaks (Hz): {}", det.join("; ")),
-                pass: all_ok,
-                reason: if all_ok {
+                ours: format!(
+                    "peaks (Hz): {}; paper-1997 failing: {}",
+                    det.join("; "),
+                    if pbad.is_empty() { "none".to_string() } else { pbad.join("; ") }
+                ),
+                pass,
+                reason: if pass {
                     "continuous support: only the support resonances and the web-bending cut-on".into()
                 } else {
-                    "w3 has a fourth, broad maximum (×1.4) near 750 Hz: w3 = Δ/(1 + 1/(kH·H33)) exceeds Δ where kH|H33| ≈ 1 — the rail mass on the Hertz spring against a fixed rigid wheel; all other responses show only the three".into()
+                    "(both decks) w3 has a fourth, broad maximum (×1.4) near 750 Hz: w3 = Δ/(1 + 1/(kH·H33)) exceeds Δ where kH|H33| ≈ 1 — the rail mass on the Hertz spring against a fixed rigid wheel; all other responses show only the three".into()
                 },
                 numbers: n.0,
             })

@@ -376,7 +376,7 @@ fn t13(ctx: &Ctx) -> Check {
         },
         || {
             let mut n = Numbers::default();
-            let p = pad_numbers(ctx)?;
+            let p = pad_numbers(ctx, &reference())?;
             n.put("f_within_10pct_hz", p.f_10pct);
             n.put("qx_median_change", p.qx_dev);
             n.put("qy_median_change", p.qy_dev);
@@ -418,7 +418,7 @@ fn t14(ctx: &Ctx) -> Check {
         },
         || {
             let mut n = Numbers::default();
-            let p = pad_numbers(ctx)?;
+            let p = pad_numbers(ctx, &reference())?;
             n.put("f_ballast_hz", p.f_ballast_soft);
             n.put("f_pad_soft_hz", p.f_pad_soft);
             n.put("f_pad_hard_hz", p.f_pad_hard);

@@ -98,8 +98,8 @@ fn no_check_failed_to_evaluate() {
         );
         assert!(!c.numbers.is_empty(), "{} computed no numbers", c.id);
         assert!(
-            c.numbers.iter().all(|(_, v)| !v.is_infinite()),
-            "{}: infinite number",
+            c.numbers.iter().all(|(_, v)| v.is_finite()),
+            "{}: non-finite number",
             c.id
         );
     }
