@@ -135,7 +135,7 @@ fn c1() -> Check {
                 reason: if ok_any.contains(&"ref") {
                     "physical Hertz meets both widths".into()
                 } else if pass {
-                    "met with the paper-1997 compliance κH = 2 (README item 3); physical Hertz gives b(21) 21 % narrow — see deviations.md §Hertz κH".into()
+                    "met with the paper-1997 compliance κH = 2 (README item 3); physical Hertz gives b(21) 21 % narrow — see deviations.md §4.1".into()
                 } else {
                     "neither κH = 1 nor κH = 2 gives both widths".into()
                 },

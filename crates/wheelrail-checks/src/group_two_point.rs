@@ -580,7 +580,7 @@ fn c39(ctx: &Ctx) -> Check {
                     format!("met by {}", list(&okr))
                 } else {
                     format!(
-                        "phases are 0°/180° but the rotation mode is lopsided (|ΔA:ΔB| ≈ 4–10 or 0.1–0.3): W′_i ≈ −V ξx,i0 p_x,i P′_i and ξx0 ± ξs·AB/2 makes |ξxA0| ≠ |ξxB0|, so P ≈ diag(c_A, c_B)·K_H has the rotation eigenvector (c_A : −c_B); with ξx0 = 0 the median ratio is {:.2}",
+                        "phases are 0°/180° but the rotation mode is lopsided (median |ΔA:ΔB| 5–8 for ξx0 > 0, 0.15–0.2 for ξx0 < 0): W′_i ≈ −V ξx,i0 p_x,i P′_i and ξx0 ± ξs·AB/2 makes |ξxA0| ≠ |ξxB0|, so P ≈ diag(c_A, c_B)·K_H has the rotation eigenvector (c_A : −c_B); with ξx0 = 0 the median ratio is {:.2}",
                         r0
                     )
                 },
