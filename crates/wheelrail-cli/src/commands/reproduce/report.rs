@@ -24,9 +24,20 @@ pub struct ClaimRow {
     pub preset: String,
 }
 
-/// The acceptance checks, evaluated now.
+/// The acceptance checks, evaluated now (`wheelrail-checks`).
 pub fn checks() -> Vec<ClaimRow> {
-    Vec::new()
+    wheelrail_checks::evaluate_all()
+        .into_iter()
+        .map(|c| ClaimRow {
+            pass: c.status == wheelrail_checks::Status::Pass,
+            id: c.id,
+            claim: c.claim,
+            paper: c.paper,
+            ours: c.ours,
+            reason: c.reason,
+            preset: c.preset,
+        })
+        .collect()
 }
 
 fn esc(s: &str) -> String {
