@@ -33,3 +33,29 @@ pub enum Error {
 
 /// Result with the core [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// `v` if it is finite and > 0, else [`Error::InvalidParameter`] naming `name`.
+pub fn require_positive(name: &'static str, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value: v,
+            allowed: "finite and > 0".to_string(),
+        })
+    }
+}
+
+/// `v` if it is finite, else [`Error::InvalidParameter`] naming `name`.
+pub fn require_finite(name: &'static str, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value: v,
+            allowed: "finite".to_string(),
+        })
+    }
+}

@@ -20,6 +20,7 @@
 use crate::contact::kalker::{KalkerCoefficients, KalkerForces};
 use crate::contact::transient::{reduced_frequency, transient_factors};
 use crate::contact::{LinearisedLaw, SteadyForces};
+use crate::error::{require_finite as finite, require_positive as positive};
 use crate::error::{Error, Result};
 use crate::geometry::hertz::Hertz;
 use crate::geometry::ConformalGeometry;
@@ -110,30 +111,6 @@ pub struct LowSpinLaw {
     pub secant_factor: f64,
     /// Steady forces (M_z0 = 0; W0 = −V(Q_x0 ξx0 + Q_y0 ξy0)).
     pub steady: SteadyForces,
-}
-
-fn finite(name: &'static str, v: f64) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value: v,
-            allowed: "finite".to_string(),
-        })
-    }
-}
-
-fn positive(name: &'static str, v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value: v,
-            allowed: "finite and > 0".to_string(),
-        })
-    }
 }
 
 impl LowSpinLaw {

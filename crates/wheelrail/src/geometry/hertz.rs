@@ -11,6 +11,7 @@
 //! of the modulus; a, b, c ∝ (κ_H P / E*)^{1/3}. The compliance factor κ_H replaces E* by
 //! E*/κ_H in these formulas only (README item 3); Kalker's coefficients keep the true G.
 
+use crate::error::require_positive as positive;
 use crate::error::{Error, Result};
 use crate::numerics::carlson::{rd, rf};
 use std::f64::consts::PI;
@@ -40,18 +41,6 @@ pub struct Hertz {
     pub load_n: f64,
     /// Effective modulus used, E*/κ_H (Pa).
     pub effective_modulus_pa: f64,
-}
-
-fn positive(name: &'static str, v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value: v,
-            allowed: "finite and > 0".to_string(),
-        })
-    }
 }
 
 /// F(g) = R_D(0,1,g²)/R_D(0,g²,1) = A/B; strictly decreasing, F(1) = 1, F(1/g) = 1/F(g).

@@ -6,6 +6,7 @@
 
 pub mod hertz;
 
+use crate::error::require_positive as positive;
 use crate::error::{Error, Result};
 use crate::params::{Operating, Wheel};
 
@@ -36,24 +37,12 @@ pub struct ConformalGeometry {
     pub spin_per_m: f64,
     /// Steady lateral offset of the contact from the crown, y0 = ρ sin α (m).
     pub offset_y_m: f64,
-    /// Steady vertical offset of the contact from the crown plane, z0 = −ρ(1 − cos α) (m,
-    /// + down; conventions.md §2).
+    /// Steady height of the contact relative to the crown, z0 = −ρ(1 − cos α) (m, + up:
+    /// the contact lies below the crown; conventions.md §2).
     pub offset_z_m: f64,
     /// Rolling-radius gradient across the tread at the contact, tan γ / R1 (1/m)
     /// (= −∂ξx/∂y of the rigid slip; contact.md §2.5).
     pub rolling_radius_gradient_per_m: f64,
-}
-
-fn positive(name: &'static str, v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value: v,
-            allowed: "finite and > 0".to_string(),
-        })
-    }
 }
 
 impl ConformalGeometry {

@@ -11,6 +11,7 @@
 // Index loops mirror the matrix formulas of docs/model/track.md §3.2 one to one.
 #![allow(clippy::needless_range_loop)]
 
+use crate::error::require_positive as positive;
 use crate::error::{Error, Result};
 use crate::numerics::poly::{aberth_roots, abs1, eval_with_derivative, AberthOptions};
 use crate::params::{pad_stiffness_n_per_m2, Material, PadKind, Rail, Support, WebCalibration};
@@ -49,18 +50,6 @@ pub struct HwfSection {
     pub foot_centroid_height_m: f64,
     /// Height of the reference point R above the head centroid, a = H − z_h (m).
     pub head_lever_m: f64,
-}
-
-fn positive(name: &'static str, v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value: v,
-            allowed: "finite and > 0".into(),
-        })
-    }
 }
 
 fn non_negative(name: &'static str, v: f64) -> Result<f64> {
