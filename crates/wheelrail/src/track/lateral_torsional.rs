@@ -12,11 +12,14 @@
 #![allow(clippy::needless_range_loop)]
 
 use crate::error::{Error, Result};
-use crate::numerics::poly::{aberth_roots, abs1, eval_with_derivative, AberthOptions};
+use crate::numerics::poly::{
+    aberth_roots, aberth_roots_from, abs1, eval_with_derivative, AberthOptions,
+};
 use crate::params::{pad_stiffness_n_per_m2, Material, PadKind, Rail, Support, WebCalibration};
-use crate::track::vertical::{angular_frequency, decaying_root};
+use crate::track::vertical::{angular_frequency, decaying_root, REAL_ROOT_TOLERANCE};
 use num_complex::Complex64;
 use std::f64::consts::PI;
+use std::ops::{Add, Mul, Neg, Sub};
 
 type C = Complex64;
 /// A 4×4 complex matrix, row-major.
@@ -461,6 +464,16 @@ fn generalized_symmetric_eigenvalues(k: &RMat4, m: &RMat4) -> Result<[f64; 4]> {
 /// Determinant and adjugate of a 4×4 complex matrix via the 2×2 minors of rows (0, 1) and
 /// (2, 3) (Laplace expansion); adj·m = det·I.
 pub fn det_adjugate(m: &Mat4) -> (Complex64, Mat4) {
+    det_adjugate_gen(m)
+}
+
+/// [`det_adjugate`] for any complex-like type: the scalar [`Complex64`] and the six-lane
+/// [`Lanes`] run the same expression tree, hence give the same bits in every lane.
+#[inline(always)]
+fn det_adjugate_gen<T>(m: &[[T; 4]; 4]) -> (T, [[T; 4]; 4])
+where
+    T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T> + Neg<Output = T>,
+{
     let s0 = m[0][0] * m[1][1] - m[1][0] * m[0][1];
     let s1 = m[0][0] * m[1][2] - m[1][0] * m[0][2];
     let s2 = m[0][0] * m[1][3] - m[1][0] * m[0][3];
@@ -505,14 +518,35 @@ pub fn det_adjugate(m: &Mat4) -> (Complex64, Mat4) {
 
 // ---- polynomial matrix determinant (entries of degree ≤ 2 in λ) -------------------------
 
+/// Product of two quadratics. Only the (0, 0) and (2, 2) entries of Z carry a λ² term
+/// (k⁴ Z4 is diagonal with zeros at the rotations), so the λ² coefficients are mostly
+/// exact zeros; their products are skipped. Dropping an exact-zero term leaves every sum
+/// bit-for-bit unchanged (up to the sign of an all-zero result).
 fn pmul2(a: &[C; 3], b: &[C; 3]) -> [C; 5] {
-    [
+    let mut r = [
         a[0] * b[0],
         a[0] * b[1] + a[1] * b[0],
-        a[0] * b[2] + a[1] * b[1] + a[2] * b[0],
-        a[1] * b[2] + a[2] * b[1],
-        a[2] * b[2],
-    ]
+        a[1] * b[1],
+        ZERO,
+        ZERO,
+    ];
+    match (a[2] == ZERO, b[2] == ZERO) {
+        (true, true) => {}
+        (true, false) => {
+            r[2] = a[0] * b[2] + a[1] * b[1];
+            r[3] = a[1] * b[2];
+        }
+        (false, true) => {
+            r[2] = a[1] * b[1] + a[2] * b[0];
+            r[3] = a[2] * b[1];
+        }
+        (false, false) => {
+            r[2] = a[0] * b[2] + a[1] * b[1] + a[2] * b[0];
+            r[3] = a[1] * b[2] + a[2] * b[1];
+            r[4] = a[2] * b[2];
+        }
+    }
+    r
 }
 
 fn minor2(a: &[C; 3], d: &[C; 3], b: &[C; 3], c: &[C; 3]) -> [C; 5] {
@@ -528,18 +562,116 @@ fn minor2(a: &[C; 3], d: &[C; 3], b: &[C; 3], c: &[C; 3]) -> [C; 5] {
 }
 
 fn pmul4_acc(acc: &mut [C; 9], a: &[C; 5], b: &[C; 5], sign: f64) {
+    // Exact-zero coefficients (the top ones, see `pmul2`) are skipped on both sides.
+    let nb = b.iter().rposition(|&x| x != ZERO).map_or(0, |i| i + 1);
     for i in 0..5 {
         if a[i] == ZERO {
             continue;
         }
-        for j in 0..5 {
-            acc[i + j] += sign * a[i] * b[j];
+        let sa = sign * a[i];
+        for j in 0..nb {
+            if b[j] != ZERO {
+                acc[i + j] += sa * b[j];
+            }
         }
     }
 }
 
 /// det of a 4×4 matrix whose entries are quadratics in λ (ascending coefficients).
 fn poly_det(m: &[[[C; 3]; 4]; 4]) -> [C; 9] {
+    // The HWF pattern: λ² only at (0, 0) and (2, 2) (k⁴ bending of head and foot).
+    let hwf = (0..4).all(|i| (0..4).all(|j| (i == j && i % 2 == 0) || m[i][j][2] == ZERO));
+    if hwf {
+        poly_det_hwf(m)
+    } else {
+        poly_det_general(m)
+    }
+}
+
+/// Quadratic × quadratic products with a known zero λ² coefficient (`l`: linear,
+/// `q`: quadratic), as [`pmul2`] without its exact-zero terms (same bits).
+#[inline(always)]
+fn p_ll(a: &[C; 3], b: &[C; 3]) -> [C; 3] {
+    [a[0] * b[0], a[0] * b[1] + a[1] * b[0], a[1] * b[1]]
+}
+
+#[inline(always)]
+fn p_ql(a: &[C; 3], b: &[C; 3]) -> [C; 4] {
+    [
+        a[0] * b[0],
+        a[0] * b[1] + a[1] * b[0],
+        a[1] * b[1] + a[2] * b[0],
+        a[2] * b[1],
+    ]
+}
+
+#[inline(always)]
+fn p_lq(a: &[C; 3], b: &[C; 3]) -> [C; 4] {
+    [
+        a[0] * b[0],
+        a[0] * b[1] + a[1] * b[0],
+        a[0] * b[2] + a[1] * b[1],
+        a[1] * b[2],
+    ]
+}
+
+#[inline(always)]
+fn sub_43(x: [C; 4], y: [C; 3]) -> [C; 4] {
+    [x[0] - y[0], x[1] - y[1], x[2] - y[2], x[3]]
+}
+
+#[inline(always)]
+fn sub_34(x: [C; 3], y: [C; 4]) -> [C; 4] {
+    [x[0] - y[0], x[1] - y[1], x[2] - y[2], ZERO - y[3]]
+}
+
+#[inline(always)]
+fn sub_33(x: [C; 3], y: [C; 3]) -> [C; 3] {
+    [x[0] - y[0], x[1] - y[1], x[2] - y[2]]
+}
+
+/// `acc += sign·a·b` in the order of [`pmul4_acc`] (rows of a, then b).
+#[inline(always)]
+fn acc_prod<const A: usize, const B: usize>(acc: &mut [C; 9], a: &[C; A], b: &[C; B], sign: f64) {
+    for i in 0..A {
+        if a[i] == ZERO {
+            continue;
+        }
+        let sa = sign * a[i];
+        for j in 0..B {
+            acc[i + j] += sa * b[j];
+        }
+    }
+}
+
+/// [`poly_det_general`] for the HWF pattern of λ² coefficients: the same expansion with
+/// the exact-zero terms left out, straight-line (same bits).
+fn poly_det_hwf(m: &[[[C; 3]; 4]; 4]) -> [C; 9] {
+    let s0 = sub_43(p_ql(&m[0][0], &m[1][1]), p_ll(&m[1][0], &m[0][1]));
+    let s1 = sub_43(p_ql(&m[0][0], &m[1][2]), p_ll(&m[1][0], &m[0][2]));
+    let s2 = sub_43(p_ql(&m[0][0], &m[1][3]), p_ll(&m[1][0], &m[0][3]));
+    let s3 = sub_33(p_ll(&m[0][1], &m[1][2]), p_ll(&m[1][1], &m[0][2]));
+    let s4 = sub_33(p_ll(&m[0][1], &m[1][3]), p_ll(&m[1][1], &m[0][3]));
+    let s5 = sub_33(p_ll(&m[0][2], &m[1][3]), p_ll(&m[1][2], &m[0][3]));
+    let c5 = sub_43(p_ql(&m[2][2], &m[3][3]), p_ll(&m[3][2], &m[2][3]));
+    let c4 = sub_33(p_ll(&m[2][1], &m[3][3]), p_ll(&m[3][1], &m[2][3]));
+    let c3 = sub_34(p_ll(&m[2][1], &m[3][2]), p_lq(&m[3][1], &m[2][2]));
+    let c2 = sub_33(p_ll(&m[2][0], &m[3][3]), p_ll(&m[3][0], &m[2][3]));
+    let c1 = sub_34(p_ll(&m[2][0], &m[3][2]), p_lq(&m[3][0], &m[2][2]));
+    let c0 = sub_33(p_ll(&m[2][0], &m[3][1]), p_ll(&m[3][0], &m[2][1]));
+    let mut det = [ZERO; 9];
+    acc_prod(&mut det, &s0, &c5, 1.0);
+    acc_prod(&mut det, &s1, &c4, -1.0);
+    acc_prod(&mut det, &s2, &c3, 1.0);
+    acc_prod(&mut det, &s3, &c2, 1.0);
+    acc_prod(&mut det, &s4, &c1, -1.0);
+    acc_prod(&mut det, &s5, &c0, 1.0);
+    det
+}
+
+/// det of a 4×4 matrix of quadratics in λ by the Laplace expansion over the 2×2 minors
+/// of rows (0, 1) and (2, 3), any pattern of λ² coefficients.
+fn poly_det_general(m: &[[[C; 3]; 4]; 4]) -> [C; 9] {
     let s0 = minor2(&m[0][0], &m[1][1], &m[1][0], &m[0][1]);
     let s1 = minor2(&m[0][0], &m[1][2], &m[1][0], &m[0][2]);
     let s2 = minor2(&m[0][0], &m[1][3], &m[1][0], &m[0][3]);
@@ -711,7 +843,7 @@ impl LateralTrack {
             ks[n] = k;
             for i in 0..4 {
                 for j in 0..4 {
-                    res[n][i][j] = adj[i][j] * f;
+                    res[n][i][j] = adj.get(i, j) * f;
                 }
             }
         })?;
@@ -723,56 +855,17 @@ impl LateralTrack {
 
     /// Visit the six admissible waves: `visit(n, k_n, adj Z(k_n), −i/(d det Z/dk)(k_n))`,
     /// so that the residue matrix is adj·factor (`docs/model/track.md` §3.4, route B).
-    fn for_each_wave(&self, freq_hz: f64, mut visit: impl FnMut(usize, C, &Mat4, C)) -> Result<()> {
+    fn for_each_wave(
+        &self,
+        freq_hz: f64,
+        visit: impl FnMut(usize, C, Adjugate<'_>, C),
+    ) -> Result<()> {
         let omega = angular_frequency(freq_hz)?;
         let zp = self.z_poly(omega);
         let det = poly_det(&zp);
         let mut lam = [ZERO; 6];
         aberth_roots(&det[..7], &mut lam, AberthOptions::default())?;
-        for (n, &l0) in lam.iter().enumerate() {
-            let mut l = l0;
-            // Newton polishing on det Z(λ) evaluated from the matrix (Jacobi's formula:
-            // d det/dλ = tr(adj Z · dZ/dλ)). The adjugate at the accepted λ gives the
-            // residue; when the Newton correction is already below 1e-10 relative the
-            // residue's error is of that order and the root is kept as is (the usual case:
-            // one adjugate per root). A step that would move the root by more than 1e-6
-            // relative is refused (it would be heading for a neighbouring root).
-            let (z, dz) = eval_z(&zp, l);
-            let (mut d, mut adj) = det_adjugate(&z);
-            let mut dd = trace_product(&adj, &dz);
-            for _ in 0..3 {
-                if dd == ZERO || !dd.is_finite() {
-                    break;
-                }
-                let step = d / dd;
-                if !step.is_finite() || abs1(step) <= 1e-10 * abs1(l) {
-                    break;
-                }
-                let cand = l - step;
-                if abs1(cand - l0) > 1e-6 * abs1(l0) {
-                    break;
-                }
-                l = cand;
-                let (z, dz) = eval_z(&zp, l);
-                (d, adj) = det_adjugate(&z);
-                dd = trace_product(&adj, &dz);
-            }
-            if dd == ZERO || !dd.is_finite() {
-                // Fall back on the polynomial derivative.
-                dd = eval_with_derivative(&det[..7], l).1;
-            }
-            if dd == ZERO || !dd.is_finite() {
-                return Err(Error::Singular {
-                    what: "HWF dispersion (multiple root)",
-                    freq_hz,
-                });
-            }
-            let k = decaying_root(l);
-            // Residue of Z⁻¹ at k: adj/(d det/dk), d det/dk = 2k d det/dλ; times −i.
-            let f = C::new(0.0, -1.0) / (2.0 * k * dd);
-            visit(n, k, &adj, f);
-        }
-        Ok(())
+        visit_waves(&zp, &det, &lam, freq_hz, visit).map(|_| ())
     }
 
     /// Point receptance matrix G(ω) = q(0)/Q (4×4, DOFs [u_h, φ_h, u_f, φ_f];
@@ -782,7 +875,7 @@ impl LateralTrack {
         self.for_each_wave(freq_hz, |_, _, adj, f| {
             for i in 0..4 {
                 for j in 0..4 {
-                    g[i][j] += adj[i][j] * f;
+                    g[i][j] += adj.get(i, j) * f;
                 }
             }
         })?;
@@ -792,17 +885,452 @@ impl LateralTrack {
     /// Railhead receptances H22, H24, H42, H44 at R (`docs/model/track.md` §3.5):
     /// c_R = [1, a, 0, 0], e₂ = [0, 1, 0, 0].
     pub fn railhead_receptance(&self, freq_hz: f64) -> Result<LateralReceptance> {
-        // Only the (u_h, φ_h) block of G is needed at R.
-        let mut g = [[ZERO; 4]; 4];
-        self.for_each_wave(freq_hz, |_, _, adj, f| {
-            for i in 0..2 {
-                for j in 0..2 {
-                    g[i][j] += adj[i][j] * f;
-                }
-            }
-        })?;
+        let omega = angular_frequency(freq_hz)?;
+        let zp = self.z_poly(omega);
+        let det = poly_det(&zp);
+        let mut lam = [ZERO; 6];
+        aberth_roots(&det[..7], &mut lam, AberthOptions::default())?;
+        let (g, _) = head_block(&zp, &det, &lam, freq_hz, self.section.head_lever_m)?;
         Ok(railhead_from_matrix(&g, self.section.head_lever_m))
     }
+
+    /// [`Self::railhead_receptance`] with the dispersion roots warm-started from the
+    /// previous frequencies recorded in `tracker` (`docs/model/track.md` "Performance"):
+    /// for a sequence of nearby frequencies this does the same computation from a better
+    /// starting point and equals [`Self::railhead_receptance`] to ≤ 1e-10 relative
+    /// (tested; the six roots may be visited in another order).
+    ///
+    /// The Aberth iteration ([`aberth_roots_from`]) starts from the previous frequencies'
+    /// roots, extrapolated in frequency (linearly or quadratically). The cold
+    /// computation of [`Self::railhead_receptance`] is done instead (and its result
+    /// returned bit for bit) when there is no previous frequency within a factor
+    /// [`RootTracker::MAX_WARM_RATIO`], when the warm iteration does not converge in
+    /// [`RootTracker::MAX_WARM_SWEEPS`] sweeps or gives two roots within 1e-7 relative,
+    /// when a later step fails, and when the result is not reproducible to round-off from
+    /// a different start (see [`RootTracker`]): a root that needs (or nearly needs) the
+    /// matrix Newton polish, or a residue sum with cancellation.
+    ///
+    /// Errors: as [`Self::railhead_receptance`].
+    pub fn railhead_receptance_tracked(
+        &self,
+        freq_hz: f64,
+        tracker: &mut RootTracker,
+    ) -> Result<LateralReceptance> {
+        let omega = angular_frequency(freq_hz)?;
+        let zp = self.z_poly(omega);
+        let det = poly_det(&zp);
+        let a = self.section.head_lever_m;
+        let mut lam = [ZERO; 6];
+        if tracker.start(freq_hz, &mut lam) {
+            let opts = AberthOptions {
+                max_iterations: RootTracker::MAX_WARM_SWEEPS,
+                ..AberthOptions::default()
+            };
+            let sep = match aberth_roots_from(&det[..7], &mut lam, opts) {
+                Ok(_) => min_separation(&lam),
+                Err(_) => 0.0,
+            };
+            if sep > RootTracker::MIN_SEPARATION {
+                let warm = head_block(&zp, &det, &lam, freq_hz, a);
+                tracker.record(freq_hz, &lam, true);
+                match warm {
+                    Ok((g, c)) if c.reproducible(sep) => {
+                        tracker.warm += 1;
+                        return Ok(railhead_from_matrix(&g, a));
+                    }
+                    _ => {
+                        // Keep the warm roots (and their order) for the next start, but
+                        // compute this frequency exactly as the cold path does.
+                        let mut cold = [ZERO; 6];
+                        aberth_roots(&det[..7], &mut cold, AberthOptions::default())?;
+                        let (g, _) = head_block(&zp, &det, &cold, freq_hz, a)?;
+                        tracker.cold += 1;
+                        return Ok(railhead_from_matrix(&g, a));
+                    }
+                }
+            }
+        }
+        aberth_roots(&det[..7], &mut lam, AberthOptions::default())?;
+        let (g, _) = head_block(&zp, &det, &lam, freq_hz, a)?;
+        tracker.record(freq_hz, &lam, false);
+        tracker.cold += 1;
+        Ok(railhead_from_matrix(&g, a))
+    }
+}
+
+/// Memory of the dispersion roots λ = k² at the last three frequencies of a sweep, for
+/// warm-starting [`LateralTrack::railhead_receptance_tracked`] (`docs/model/track.md`
+/// "Performance"). Start a fresh one (`RootTracker::default()`) for each sweep; it holds
+/// no reference to the track, but its roots only make sense for the track they came from.
+///
+/// A warm-started root agrees with the cold-started one to the rounding level of the
+/// polynomial (≈ 1e-15 relative), and the receptance then agrees to that level times its
+/// sensitivity. Two situations make that sensitivity large, and there the cold
+/// computation is redone, so that the result is bit for bit that of
+/// [`LateralTrack::railhead_receptance`] (the warm roots are still kept for the next
+/// start):
+///
+/// * a root whose matrix Newton step exceeds [`RootTracker::MAX_UNPOLISHED_STEP`]
+///   (half the 1e-10 threshold at which the root is polished on the matrix determinant:
+///   a polished root lands anywhere in the rounding-noise ball of det Z, so its residue
+///   is only reproducible to ~1e-10 relative, and a step near the threshold could be
+///   polished from one start and not from the other);
+/// * a residue sum with cancellation: with κ = max over H22, H24, H44 of
+///   Σ_n|R_n|₁/|Σ_n R_n|₁ and s the smallest relative distance between two roots
+///   (a near-coalescence, where the residues grow like 1/s), κ > [`RootTracker::MAX_CANCELLATION`]
+///   or κ > [`RootTracker::MAX_CANCELLATION_PER_SEPARATION2`]·s².
+///
+/// On the 1000-point log grid 20–2500 Hz this recomputes 5.5 % of the frequencies of the
+/// reference (soft-pad) deck and 0.1 % of the hard-pad deck. Elsewhere the warm result
+/// agrees with the cold one to ≤ 1e-12 relative (≈ 2·10⁵ frequencies of 45 decks from
+/// undamped to η = 0.3 and pads ×0.1…×10). The rule is a measured one, not a bound: the
+/// matrix Newton step at a root is a sample of the rounding noise of det Z, and where
+/// that noise reaches 1e-10 the cold path's own polish decision is decided by round-off
+/// (its result then moves by up to ~1e-9 under a one-ulp change of the frequency). The
+/// one such flip seen that this rule misses (pads ×0.1, undamped, 23 Hz) differs by
+/// 3e-10; none was seen on the reference, hard-pad or lightly damped decks.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RootTracker {
+    /// (frequency (Hz), roots) of the last `len` distinct frequencies, oldest first, all
+    /// in the same root order (each iterated from the previous one's start).
+    hist: [(f64, [Complex64; 6]); 3],
+    len: usize,
+    warm: usize,
+    cold: usize,
+}
+
+impl RootTracker {
+    /// Largest frequency ratio max(f/f_prev, f_prev/f) (–) across which the previous roots
+    /// are used as a warm start; beyond it the cold start is used.
+    pub const MAX_WARM_RATIO: f64 = 1.25;
+    /// Sweep limit of the warm-started Aberth iteration before falling back on the cold
+    /// start (a warm start usually needs two; the cold start itself takes 5–12).
+    pub const MAX_WARM_SWEEPS: usize = 6;
+    /// Smallest relative distance |λ_i − λ_j|₁/max(|λ_i|₁, |λ_j|₁) (–) between two
+    /// warm-started roots for them to be accepted as distinct.
+    pub const MIN_SEPARATION: f64 = 1e-7;
+    /// Largest relative matrix Newton step |Δλ|₁/|λ|₁ (–) of a warm-started root for the
+    /// warm result to be used.
+    pub const MAX_UNPOLISHED_STEP: f64 = 5e-11;
+    /// Largest cancellation factor κ of the residue sums (–) for the warm result to be used.
+    pub const MAX_CANCELLATION: f64 = 10.0;
+    /// Largest κ/s² (–) for the warm result to be used (s: smallest relative root
+    /// distance).
+    pub const MAX_CANCELLATION_PER_SEPARATION2: f64 = 1e3;
+
+    /// A tracker with no history (the first frequency is cold-started).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of frequencies solved from a warm start so far.
+    pub fn warm_starts(&self) -> usize {
+        self.warm
+    }
+
+    /// Number of frequencies solved from the cold start so far (first frequency, large
+    /// steps and fallbacks).
+    pub fn cold_starts(&self) -> usize {
+        self.cold
+    }
+
+    /// Starting points for `freq_hz` into `lam`; false if a cold start is to be used.
+    /// Polynomial extrapolation in f through the recorded roots (up to quadratic), used
+    /// only over a step comparable with the recorded ones; otherwise the last roots.
+    fn start(&self, freq_hz: f64, lam: &mut [C; 6]) -> bool {
+        if self.len == 0 {
+            return false;
+        }
+        let (f2, r2) = self.hist[self.len - 1];
+        let ratio = if freq_hz > f2 {
+            freq_hz / f2
+        } else {
+            f2 / freq_hz
+        };
+        if ratio.is_nan() || ratio > Self::MAX_WARM_RATIO {
+            return false;
+        }
+        *lam = r2;
+        if self.len == 1 {
+            return true;
+        }
+        let (f1, r1) = self.hist[self.len - 2];
+        let h = f2 - f1;
+        let t = (freq_hz - f2) / h;
+        if t.is_nan() || t.abs() > 2.0 {
+            return true;
+        }
+        if self.len == 3 {
+            let (f0, r0) = self.hist[0];
+            let g = (f1 - f0) / h;
+            if g > 1.0 / 3.0 && g < 3.0 {
+                // Lagrange weights of (f0, f1, f2) at f.
+                let x = freq_hz;
+                let w0 = (x - f1) * (x - f2) / ((f0 - f1) * (f0 - f2));
+                let w1 = (x - f0) * (x - f2) / ((f1 - f0) * (f1 - f2));
+                let w2 = (x - f0) * (x - f1) / ((f2 - f0) * (f2 - f1));
+                if w0.is_finite() && w1.is_finite() && w2.is_finite() {
+                    for n in 0..6 {
+                        lam[n] = r0[n] * w0 + r1[n] * w1 + r2[n] * w2;
+                    }
+                    return true;
+                }
+            }
+        }
+        for n in 0..6 {
+            lam[n] = r2[n] + (r2[n] - r1[n]) * t;
+        }
+        true
+    }
+
+    /// Record the roots found at `freq_hz`; `continued` if they were iterated from this
+    /// tracker's start (same root order as the recorded ones).
+    fn record(&mut self, freq_hz: f64, lam: &[C; 6], continued: bool) {
+        if !continued || self.len == 0 {
+            // After a cold start the root order is new: no extrapolation across it.
+            self.hist[0] = (freq_hz, *lam);
+            self.len = 1;
+        } else if self.hist[self.len - 1].0.to_bits() == freq_hz.to_bits() {
+            // A repeated frequency: replace, keeping the older neighbours.
+            self.hist[self.len - 1].1 = *lam;
+        } else if self.len < 3 {
+            self.hist[self.len] = (freq_hz, *lam);
+            self.len += 1;
+        } else {
+            self.hist = [self.hist[1], self.hist[2], (freq_hz, *lam)];
+        }
+    }
+}
+
+/// Smallest relative distance |λ_i − λ_j|₁/max(|λ_i|₁, |λ_j|₁) between two roots (0 for
+/// a repeated root or a NaN). One division: the running minimum d/m is compared by
+/// cross-multiplication.
+fn min_separation(lam: &[C; 6]) -> f64 {
+    let a = lam.map(abs1);
+    let (mut dn, mut mn) = (f64::INFINITY, 1.0);
+    for i in 0..6 {
+        for j in 0..i {
+            let d = abs1(lam[i] - lam[j]);
+            let m = a[i].max(a[j]);
+            if d.is_nan() || m.is_nan() || m == 0.0 {
+                return 0.0;
+            }
+            // d/m < dn/mn
+            if d * mn < dn * m {
+                (dn, mn) = (d, m);
+            }
+        }
+    }
+    dn / mn
+}
+
+/// Sensitivity indicators of one residue sum (see [`RootTracker`]).
+#[derive(Debug, Clone, Copy)]
+struct SumCondition {
+    /// Largest relative matrix Newton step at the given roots (∞ if one failed).
+    max_step: f64,
+    /// Cancellation factor κ over H22, H24, H44.
+    cancellation: f64,
+}
+
+impl SumCondition {
+    /// True if a different start would reproduce the sum to round-off.
+    fn reproducible(&self, separation: f64) -> bool {
+        self.max_step <= RootTracker::MAX_UNPOLISHED_STEP
+            && self.cancellation <= RootTracker::MAX_CANCELLATION
+            && self.cancellation
+                <= RootTracker::MAX_CANCELLATION_PER_SEPARATION2 * separation * separation
+    }
+}
+
+/// The (u_h, φ_h) block of G from the six roots (all that is needed at R, §3.5), and the
+/// sensitivity of the sum (head lever `a`, m).
+fn head_block(
+    zp: &[[[C; 3]; 4]; 4],
+    det: &[C; 9],
+    lam: &[C; 6],
+    freq_hz: f64,
+    a: f64,
+) -> Result<(Mat4, SumCondition)> {
+    let mut g = [[ZERO; 4]; 4];
+    // Σ_n |term_n|₁ of H22, H24, H44.
+    let mut abs_sum = [0.0; 3];
+    let max_step = visit_waves(zp, det, lam, freq_hz, |_, _, adj, f| {
+        let r00 = adj.get(0, 0) * f;
+        let r01 = adj.get(0, 1) * f;
+        let r10 = adj.get(1, 0) * f;
+        let r11 = adj.get(1, 1) * f;
+        g[0][0] += r00;
+        g[0][1] += r01;
+        g[1][0] += r10;
+        g[1][1] += r11;
+        let r24 = 0.5 * (r01 + r10) + a * r11;
+        abs_sum[0] += abs1(r00 + a * (r01 + r10) + a * a * r11);
+        abs_sum[1] += abs1(r24);
+        abs_sum[2] += abs1(r11);
+    })?;
+    let h = railhead_from_matrix(&g, a);
+    let sums = [h.h22, 0.5 * (h.h24 + h.h42), h.h44];
+    let mut cancellation: f64 = 1.0;
+    for (s, t) in abs_sum.iter().zip(sums) {
+        let r = s / abs1(t);
+        // A NaN (0/0) counts as unbounded.
+        cancellation = if r.is_nan() {
+            f64::INFINITY
+        } else {
+            cancellation.max(r)
+        };
+    }
+    Ok((
+        g,
+        SumCondition {
+            max_step,
+            cancellation,
+        },
+    ))
+}
+
+/// Matrix Newton check, adjugate and residue factor of each root, in order:
+/// `visit(n, k_n, adj Z(k_n), −i/(d det Z/dk)(k_n))` (`docs/model/track.md` §3.4 steps 3–4).
+/// Returns the largest first matrix Newton step |Δλ|₁/|λ|₁ (∞ if a step could not be
+/// formed).
+fn visit_waves(
+    zp: &[[[C; 3]; 4]; 4],
+    det: &[C; 9],
+    lam: &[C; 6],
+    freq_hz: f64,
+    mut visit: impl FnMut(usize, C, Adjugate<'_>, C),
+) -> Result<f64> {
+    // Z, adj Z, det Z and tr(adj·dZ/dλ) at the six roots at once, and the first Newton
+    // step, wavenumber and residue factor of each as if it is not polished.
+    let (z6, dz6) = eval_z_lanes(zp, Lanes::from_slice(lam));
+    let (d6, adj6) = det_adjugate_gen(&z6);
+    let dd6 = trace_product_gen(&adj6, &dz6, Lanes::splat(ZERO));
+    let (step6, k6, f6) = lane_tail(lam, &d6, &dd6);
+    let mut max_step: f64 = 0.0;
+    for (n, &l0) in lam.iter().enumerate() {
+        let mut l = l0;
+        // Newton polishing on det Z(λ) evaluated from the matrix (Jacobi's formula:
+        // d det/dλ = tr(adj Z · dZ/dλ)). The adjugate at the accepted λ gives the
+        // residue; when the Newton correction is already below 1e-10 relative the
+        // residue's error is of that order and the root is kept as is (the usual case:
+        // one adjugate per root). A step that would move the root by more than 1e-6
+        // relative is refused (it would be heading for a neighbouring root).
+        let mut d = d6.lane(n);
+        let mut dd = dd6.lane(n);
+        let mut polished: Option<Mat4> = None;
+        let first = if dd == ZERO || !dd.is_finite() {
+            f64::INFINITY
+        } else {
+            abs1(step6[n]) / abs1(l)
+        };
+        max_step = if first.is_nan() {
+            f64::INFINITY
+        } else {
+            max_step.max(first)
+        };
+        for _ in 0..3 {
+            if dd == ZERO || !dd.is_finite() {
+                break;
+            }
+            let step = d / dd;
+            if !step.is_finite() || abs1(step) <= 1e-10 * abs1(l) {
+                break;
+            }
+            let cand = l - step;
+            if abs1(cand - l0) > 1e-6 * abs1(l0) {
+                break;
+            }
+            l = cand;
+            let (z, dz) = eval_z(zp, l);
+            let (dn, adj) = det_adjugate(&z);
+            d = dn;
+            dd = trace_product(&adj, &dz);
+            polished = Some(adj);
+        }
+        if dd == ZERO || !dd.is_finite() {
+            // Fall back on the polynomial derivative.
+            dd = eval_with_derivative(&det[..7], l).1;
+        }
+        if dd == ZERO || !dd.is_finite() {
+            return Err(Error::Singular {
+                what: "HWF dispersion (multiple root)",
+                freq_hz,
+            });
+        }
+        let (k, f, adj) = match &polished {
+            // The lane values were formed from this root and its own d det/dλ.
+            None if dd == dd6.lane(n) => (k6[n], f6[n], Adjugate::Lane(&adj6, n)),
+            _ => {
+                let k = decaying_root(l);
+                // Residue of Z⁻¹ at k: adj/(d det/dk), d det/dk = 2k d det/dλ; times −i.
+                let f = C::new(0.0, -1.0) / (2.0 * k * dd);
+                let adj = match &polished {
+                    Some(m) => Adjugate::Full(m),
+                    None => Adjugate::Lane(&adj6, n),
+                };
+                (k, f, adj)
+            }
+        };
+        visit(n, k, adj, f);
+    }
+    Ok(max_step)
+}
+
+/// For each root n: the matrix Newton step d/dd, the wavenumber k = decaying_root(λ) and
+/// the residue factor −i/(2k·dd), lane by lane with exactly the operations of the scalar
+/// code (`Complex64` division, [`decaying_root`]) so that the bits agree; the lanes are
+/// independent, which lets the divisions and square roots overlap. Lanes with a zero or
+/// non-finite dd are not used by the caller.
+#[inline(always)]
+fn lane_tail(lam: &[C; 6], d: &Lanes, dd: &Lanes) -> ([C; 6], [C; 6], [C; 6]) {
+    let mut step = [ZERO; 6];
+    let mut k = [ZERO; 6];
+    let mut f = [ZERO; 6];
+    for n in 0..6 {
+        // d/dd as `Complex64::div`.
+        let (br, bi) = (dd.re[n], dd.im[n]);
+        let ns = br * br + bi * bi;
+        step[n] = C::new(
+            (d.re[n] * br + d.im[n] * bi) / ns,
+            (d.im[n] * br - d.re[n] * bi) / ns,
+        );
+        // decaying_root(λ): one square root for both branches, since for x < 0
+        // r − x ≡ r + |x| exactly.
+        let (x, y) = (lam[n].re, lam[n].im);
+        let m1 = x.abs() + y.abs();
+        let kn = if m1 > 1e-150 && m1 < 1e150 {
+            let r = (x * x + y * y).sqrt();
+            let s = (0.5 * (r + x.abs())).sqrt();
+            let kk = if r == 0.0 {
+                ZERO
+            } else if x >= 0.0 {
+                C::new(s, y / (2.0 * s))
+            } else {
+                let b = s.copysign(y);
+                C::new(y / (2.0 * b), b)
+            };
+            if kk.im.abs() <= REAL_ROOT_TOLERANCE * kk.re {
+                C::new(kk.re, -kk.im.abs())
+            } else if kk.im > 0.0 {
+                -kk
+            } else {
+                kk
+            }
+        } else {
+            decaying_root(lam[n])
+        };
+        k[n] = kn;
+        // −i/(2k·dd) as `Complex64::div`.
+        let b = 2.0 * kn * C::new(br, bi);
+        let nb = b.re * b.re + b.im * b.im;
+        f[n] = C::new(
+            // (−1)·x ≡ −x exactly.
+            (0.0 * b.re + -b.im) / nb,
+            (-b.re - 0.0 * b.im) / nb,
+        );
+    }
+    (step, k, f)
 }
 
 /// H22, H24, H42, H44 from the 4×4 point receptance G and the head lever a (m)
@@ -816,27 +1344,182 @@ pub fn railhead_from_matrix(g: &Mat4, a: f64) -> LateralReceptance {
     }
 }
 
+/// Z(λ) and dZ/dλ from the quadratic entries. An exactly zero λ² coefficient (every
+/// off-diagonal entry and the rotational diagonal) is skipped, which leaves the values
+/// bit-for-bit unchanged.
+#[inline]
 fn eval_z(p: &[[[C; 3]; 4]; 4], l: C) -> (Mat4, Mat4) {
     let mut z = [[ZERO; 4]; 4];
     let mut dz = [[ZERO; 4]; 4];
     for i in 0..4 {
         for j in 0..4 {
             let q = &p[i][j];
-            z[i][j] = q[0] + l * (q[1] + l * q[2]);
-            dz[i][j] = q[1] + 2.0 * l * q[2];
+            if q[2] == ZERO {
+                z[i][j] = q[0] + l * q[1];
+                dz[i][j] = q[1];
+            } else {
+                z[i][j] = q[0] + l * (q[1] + l * q[2]);
+                dz[i][j] = q[1] + 2.0 * l * q[2];
+            }
         }
     }
     (z, dz)
 }
 
 fn trace_product(a: &Mat4, b: &Mat4) -> C {
-    let mut s = ZERO;
+    trace_product_gen(a, b, ZERO)
+}
+
+/// tr(a·b), summed in the order (0,0), (0,1), …, (3,3) from `zero` (see [`det_adjugate_gen`]).
+#[inline(always)]
+fn trace_product_gen<T>(a: &[[T; 4]; 4], b: &[[T; 4]; 4], zero: T) -> T
+where
+    T: Copy + Add<Output = T> + Mul<Output = T>,
+{
+    let mut s = zero;
     for i in 0..4 {
         for j in 0..4 {
-            s += a[i][j] * b[j][i];
+            s = s + a[i][j] * b[j][i];
         }
     }
     s
+}
+
+/// Six complex numbers in split form, one lane per dispersion root. The per-root matrix
+/// work of `docs/model/track.md` §3.4 step 3 (Z(λ_n), its adjugate, det and
+/// tr(adj·dZ/dλ)) is done for the six roots at once: every lane performs exactly the
+/// IEEE operations of the scalar [`Complex64`] code, in the same order (so the same
+/// bits), in a layout the compiler vectorises.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Lanes {
+    re: [f64; 6],
+    im: [f64; 6],
+}
+
+impl Lanes {
+    #[inline(always)]
+    fn splat(c: C) -> Self {
+        Lanes {
+            re: [c.re; 6],
+            im: [c.im; 6],
+        }
+    }
+
+    #[inline(always)]
+    fn from_slice(v: &[C; 6]) -> Self {
+        Lanes {
+            re: v.map(|c| c.re),
+            im: v.map(|c| c.im),
+        }
+    }
+
+    #[inline(always)]
+    fn lane(&self, n: usize) -> C {
+        C::new(self.re[n], self.im[n])
+    }
+
+    /// 2·self (exact, as `2.0 * z` for a [`Complex64`]).
+    #[inline(always)]
+    fn twice(self) -> Self {
+        Lanes {
+            re: self.re.map(|x| 2.0 * x),
+            im: self.im.map(|x| 2.0 * x),
+        }
+    }
+}
+
+impl Add for Lanes {
+    type Output = Lanes;
+    #[inline(always)]
+    fn add(self, o: Lanes) -> Lanes {
+        let mut r = self;
+        for k in 0..6 {
+            r.re[k] = self.re[k] + o.re[k];
+            r.im[k] = self.im[k] + o.im[k];
+        }
+        r
+    }
+}
+
+impl Sub for Lanes {
+    type Output = Lanes;
+    #[inline(always)]
+    fn sub(self, o: Lanes) -> Lanes {
+        let mut r = self;
+        for k in 0..6 {
+            r.re[k] = self.re[k] - o.re[k];
+            r.im[k] = self.im[k] - o.im[k];
+        }
+        r
+    }
+}
+
+impl Mul for Lanes {
+    type Output = Lanes;
+    /// As `Complex64 * Complex64`: (a.re b.re − a.im b.im, a.re b.im + a.im b.re).
+    #[inline(always)]
+    fn mul(self, o: Lanes) -> Lanes {
+        let mut r = self;
+        for k in 0..6 {
+            r.re[k] = self.re[k] * o.re[k] - self.im[k] * o.im[k];
+            r.im[k] = self.re[k] * o.im[k] + self.im[k] * o.re[k];
+        }
+        r
+    }
+}
+
+impl Neg for Lanes {
+    type Output = Lanes;
+    #[inline(always)]
+    fn neg(self) -> Lanes {
+        Lanes {
+            re: self.re.map(|x| -x),
+            im: self.im.map(|x| -x),
+        }
+    }
+}
+
+type LMat4 = [[Lanes; 4]; 4];
+
+/// [`eval_z`] at six λ at once (same operations per lane).
+#[inline(always)]
+fn eval_z_lanes(p: &[[[C; 3]; 4]; 4], l: Lanes) -> (LMat4, LMat4) {
+    let zero = Lanes::splat(ZERO);
+    let mut z = [[zero; 4]; 4];
+    let mut dz = [[zero; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            let q = &p[i][j];
+            let (q0, q1) = (Lanes::splat(q[0]), Lanes::splat(q[1]));
+            if q[2] == ZERO {
+                z[i][j] = q0 + l * q1;
+                dz[i][j] = q1;
+            } else {
+                let q2 = Lanes::splat(q[2]);
+                z[i][j] = q0 + l * (q1 + l * q2);
+                dz[i][j] = q1 + l.twice() * q2;
+            }
+        }
+    }
+    (z, dz)
+}
+
+/// The adjugate of Z at one root, for the visitor of [`visit_waves`]: a lane of the
+/// batched evaluation, or a matrix re-evaluated after a Newton polish.
+#[derive(Clone, Copy)]
+enum Adjugate<'a> {
+    Lane(&'a LMat4, usize),
+    Full(&'a Mat4),
+}
+
+impl Adjugate<'_> {
+    #[inline(always)]
+    fn get(&self, i: usize, j: usize) -> C {
+        match self {
+            Adjugate::Lane(m, n) => m[i][j].lane(*n),
+            Adjugate::Full(m) => m[i][j],
+        }
+    }
 }
 
 #[cfg(test)]
@@ -894,6 +1577,81 @@ mod tests {
             let (d, _) = det_adjugate(&z);
             let dp = crate::numerics::poly::eval(&det[..7], l);
             assert!((d - dp).norm() < 1e-9 * d.norm(), "{d} vs {dp}");
+        }
+    }
+
+    /// The per-root loop as it was before the six roots were batched: scalar Z, adjugate
+    /// and trace for each root, then the same polish and residue (kept as the reference
+    /// for the bit-for-bit claim of `docs/model/track.md` "Performance").
+    fn head_block_scalar(zp: &[[[C; 3]; 4]; 4], det: &[C; 9], lam: &[C; 6]) -> Mat4 {
+        let mut g = [[ZERO; 4]; 4];
+        for &l0 in lam {
+            let mut l = l0;
+            let (z, dz) = eval_z(zp, l);
+            let (mut d, mut adj) = det_adjugate(&z);
+            let mut dd = trace_product(&adj, &dz);
+            for _ in 0..3 {
+                if dd == ZERO || !dd.is_finite() {
+                    break;
+                }
+                let step = d / dd;
+                if !step.is_finite() || abs1(step) <= 1e-10 * abs1(l) {
+                    break;
+                }
+                let cand = l - step;
+                if abs1(cand - l0) > 1e-6 * abs1(l0) {
+                    break;
+                }
+                l = cand;
+                let (z, dz) = eval_z(zp, l);
+                (d, adj) = det_adjugate(&z);
+                dd = trace_product(&adj, &dz);
+            }
+            if dd == ZERO || !dd.is_finite() {
+                dd = eval_with_derivative(&det[..7], l).1;
+            }
+            let k = decaying_root(l);
+            let f = C::new(0.0, -1.0) / (2.0 * k * dd);
+            for i in 0..2 {
+                for j in 0..2 {
+                    g[i][j] += adj[i][j] * f;
+                }
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn batched_roots_and_fast_determinant_are_bit_for_bit() {
+        use crate::params::{pad_stiffness_n_per_m2, Model, PadKind};
+        let mut decks = vec![Model::reference()];
+        let mut hard = Model::reference();
+        let (kz, ky) = pad_stiffness_n_per_m2(PadKind::Hard);
+        hard.support.pad_vertical_stiffness_n_per_m2 = kz;
+        hard.support.pad_lateral_stiffness_n_per_m2 = ky;
+        decks.push(hard);
+        let mut light = Model::reference();
+        light.rail.loss_factor = 1e-3;
+        light.support.pad_loss_factor = 1e-3;
+        decks.push(light);
+        for m in &decks {
+            let t = LateralTrack::new(&m.rail, &m.material, &m.support).unwrap();
+            let mut f = 5.0;
+            while f < 6000.0 {
+                let zp = t.z_poly(2.0 * PI * f);
+                let det = poly_det(&zp);
+                assert_eq!(det, poly_det_general(&zp), "{f} Hz: fast poly_det");
+                let mut lam = [ZERO; 6];
+                aberth_roots(&det[..7], &mut lam, AberthOptions::default()).unwrap();
+                let (g, _) = head_block(&zp, &det, &lam, f, t.section.head_lever_m).unwrap();
+                let r = head_block_scalar(&zp, &det, &lam);
+                for i in 0..2 {
+                    for j in 0..2 {
+                        assert_eq!(g[i][j], r[i][j], "{f} Hz ({i},{j})");
+                    }
+                }
+                f *= 1.013;
+            }
         }
     }
 

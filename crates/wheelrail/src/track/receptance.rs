@@ -2,12 +2,13 @@
 //!
 //! [`Track`] is built once from a [`Model`] (section matrices, support, calibrated web
 //! factor c_w, cut-on frequencies); [`Track::at`] then evaluates the rail receptances at
-//! one frequency.
+//! one frequency, and [`Track::sweep`] over many (warm-starting the lateral dispersion roots
+//! from one frequency to the next; `docs/model/track.md` "Performance").
 
 use crate::error::{Error, Result};
 use crate::params::Model;
 use crate::track::lateral_torsional::{
-    railhead_from_matrix, LateralReceptance, LateralTrack, LateralWaves, Mat4,
+    railhead_from_matrix, LateralReceptance, LateralTrack, LateralWaves, Mat4, RootTracker,
 };
 use crate::track::vertical::{vertical_cut_on_frequencies_hz, VerticalProperties, VerticalWaves};
 use num_complex::Complex64;
@@ -63,6 +64,19 @@ impl RailReceptance {
     }
 }
 
+/// The [`RailReceptance`] of one frequency from its vertical and lateral parts.
+fn assemble(freq_hz: f64, h33: Complex64, lateral: LateralReceptance) -> RailReceptance {
+    let LateralReceptance { h22, h24, h42, h44 } = lateral;
+    RailReceptance {
+        freq_hz,
+        h22,
+        h33,
+        h44,
+        // Symmetrise the round-off (|H24 − H42| ~ 1e-13 relative).
+        h24: 0.5 * (h24 + h42),
+    }
+}
+
 impl Track {
     /// Build from the model: vertical beam properties (§2.1), HWF section, support, and the
     /// web factor c_w resolved from `model.rail.web_calibration` (§3.7; calibration on the
@@ -88,15 +102,49 @@ impl Track {
     /// [`Error::NoConvergence`] / [`Error::Singular`] from the lateral root finder.
     pub fn at(&self, freq_hz: f64) -> Result<RailReceptance> {
         let h33 = self.vertical.point_receptance(freq_hz)?;
-        let LateralReceptance { h22, h24, h42, h44 } = self.lateral.railhead_receptance(freq_hz)?;
-        Ok(RailReceptance {
-            freq_hz,
-            h22,
-            h33,
-            h44,
-            // Symmetrise the round-off (|H24 − H42| ~ 1e-13 relative).
-            h24: 0.5 * (h24 + h42),
-        })
+        let lateral = self.lateral.railhead_receptance(freq_hz)?;
+        Ok(assemble(freq_hz, h33, lateral))
+    }
+
+    /// The receptances at R at each of `freqs_hz` (Hz, each > 0), in the same order: equal
+    /// to [`Track::at`] at every frequency to round-off (≤ 1e-10 relative, tested), at a
+    /// fraction of the cost for a sorted, finely spaced grid (`docs/model/track.md`
+    /// "Performance"). The lateral dispersion roots are warm-started from the previous
+    /// frequencies ([`LateralTrack::railhead_receptance_tracked`]); unsorted or repeated
+    /// frequencies are allowed (a jump of more than a factor
+    /// [`RootTracker::MAX_WARM_RATIO`] is cold-started, like [`Track::at`]). An empty
+    /// slice gives an empty vector.
+    ///
+    /// Errors: the first error [`Track::at`] would give on the grid.
+    pub fn sweep(&self, freqs_hz: &[f64]) -> Result<Vec<RailReceptance>> {
+        let mut out = Vec::with_capacity(freqs_hz.len());
+        self.sweep_into(freqs_hz, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Track::sweep`] into a caller's vector (cleared first; its allocation is reused).
+    /// On an error `out` holds the receptances of the frequencies before the failing one.
+    ///
+    /// Errors: as [`Track::sweep`].
+    pub fn sweep_into(&self, freqs_hz: &[f64], out: &mut Vec<RailReceptance>) -> Result<()> {
+        out.clear();
+        out.reserve(freqs_hz.len());
+        let mut tracker = RootTracker::new();
+        for &f in freqs_hz {
+            out.push(self.at_tracked(f, &mut tracker)?);
+        }
+        Ok(())
+    }
+
+    /// [`Track::at`] with the lateral roots warm-started from `tracker` (the step of
+    /// [`Track::sweep`], for callers that generate frequencies one at a time; start each
+    /// sequence with a fresh [`RootTracker`]).
+    ///
+    /// Errors: as [`Track::at`].
+    pub fn at_tracked(&self, freq_hz: f64, tracker: &mut RootTracker) -> Result<RailReceptance> {
+        let h33 = self.vertical.point_receptance(freq_hz)?;
+        let lateral = self.lateral.railhead_receptance_tracked(freq_hz, tracker)?;
+        Ok(assemble(freq_hz, h33, lateral))
     }
 
     /// Vertical transfer receptance w(x)/F (m/N) at distance `x_m` from the load

@@ -8,7 +8,7 @@
 //! Everything here is a pure function of the beam properties and the frequency.
 
 use crate::error::{Error, Result};
-use crate::numerics::poly::quadratic_roots;
+use crate::numerics::poly::{is_zero, quadratic_roots};
 use crate::params::{BeamTheory, Material, Rail, Support};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -182,7 +182,7 @@ impl VerticalProperties {
         let c = d * (Complex64::new(1.0, 0.0) - rot * f) / ei;
         let (l1, l2) = quadratic_roots(Complex64::new(1.0, 0.0), b, c)?;
         let dl = l1 - l2;
-        if dl.norm() == 0.0 || !dl.is_finite() {
+        if is_zero(dl) || !dl.is_finite() {
             return Err(Error::Singular {
                 what: "vertical dispersion (coalescing wavenumbers)",
                 freq_hz,
