@@ -644,6 +644,163 @@ fn acc_prod<const A: usize, const B: usize>(acc: &mut [C; 9], a: &[C; A], b: &[C
     }
 }
 
+/// The frequency-independent products of [`poly_det_hwf`]: with λ² only at (0, 0) and
+/// (2, 2) and the rotary inertia only at those two entries, the λ¹ coefficient of every
+/// other entry is fixed (Z2 web twist and torsion), and so are the λ²·λ¹ products and the
+/// λ¹·λ¹ products of two such entries. Computed once by [`DetConstants::new`] with the
+/// operations of [`poly_det_hwf`] (same bits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct DetConstants {
+    /// λ³ coefficients of the minors s0, s1, s2, c5, c3, c1.
+    top: [C; 6],
+    /// λ² coefficients of the b·c products of s0, s1, s2, c5 and of a·d of c3, c1.
+    half: [C; 6],
+    /// λ² coefficients of the minors s3, s4, s5, c4, c2, c0.
+    full: [C; 6],
+}
+
+impl DetConstants {
+    /// From Z(λ) at any frequency (`m`), if its pattern allows (`None` otherwise).
+    fn new(m: &[[[C; 3]; 4]; 4], rotary_inertia: &[f64; 4]) -> Option<Self> {
+        let hwf = (0..4).all(|i| (0..4).all(|j| (i == j && i % 2 == 0) || m[i][j][2] == ZERO));
+        if !hwf || rotary_inertia[1] != 0.0 || rotary_inertia[3] != 0.0 {
+            return None;
+        }
+        let ll2 = |a: &[C; 3], b: &[C; 3]| a[1] * b[1];
+        Some(DetConstants {
+            top: [
+                m[0][0][2] * m[1][1][1],
+                m[0][0][2] * m[1][2][1],
+                m[0][0][2] * m[1][3][1],
+                m[2][2][2] * m[3][3][1],
+                ZERO - m[3][1][1] * m[2][2][2],
+                ZERO - m[3][0][1] * m[2][2][2],
+            ],
+            half: [
+                ll2(&m[1][0], &m[0][1]),
+                ll2(&m[1][0], &m[0][2]),
+                ll2(&m[1][0], &m[0][3]),
+                ll2(&m[3][2], &m[2][3]),
+                ll2(&m[2][1], &m[3][2]),
+                ll2(&m[2][0], &m[3][2]),
+            ],
+            full: [
+                ll2(&m[0][1], &m[1][2]) - ll2(&m[1][1], &m[0][2]),
+                ll2(&m[0][1], &m[1][3]) - ll2(&m[1][1], &m[0][3]),
+                ll2(&m[0][2], &m[1][3]) - ll2(&m[1][2], &m[0][3]),
+                ll2(&m[2][1], &m[3][3]) - ll2(&m[3][1], &m[2][3]),
+                ll2(&m[2][0], &m[3][3]) - ll2(&m[3][0], &m[2][3]),
+                ll2(&m[2][0], &m[3][1]) - ll2(&m[3][0], &m[2][1]),
+            ],
+        })
+    }
+}
+
+/// λ⁰ and λ¹ coefficients of a product of two entries without λ² (the λ² one is in
+/// [`DetConstants`]).
+#[inline(always)]
+fn p_ll01(a: &[C; 3], b: &[C; 3]) -> [C; 2] {
+    [a[0] * b[0], a[0] * b[1] + a[1] * b[0]]
+}
+
+/// [`poly_det_hwf`] with the frequency-independent products taken from `k`.
+fn poly_det_hwf_with(m: &[[[C; 3]; 4]; 4], k: &DetConstants) -> [C; 9] {
+    // s0 = m00 m11 − m10 m01 (m00 quadratic): λ⁰…λ² formed here, λ³ constant.
+    let q = |a: &[C; 3], b: &[C; 3]| {
+        [
+            a[0] * b[0],
+            a[0] * b[1] + a[1] * b[0],
+            a[1] * b[1] + a[2] * b[0],
+        ]
+    };
+    let lq = |a: &[C; 3], b: &[C; 3]| {
+        [
+            a[0] * b[0],
+            a[0] * b[1] + a[1] * b[0],
+            a[0] * b[2] + a[1] * b[1],
+        ]
+    };
+    let ql_minus_ll =
+        |x: [C; 3], y: [C; 2], y2: C, top: C| [x[0] - y[0], x[1] - y[1], x[2] - y2, top];
+    let ll_minus_lq =
+        |x: [C; 2], x2: C, y: [C; 3], top: C| [x[0] - y[0], x[1] - y[1], x2 - y[2], top];
+    let ll_minus_ll = |x: [C; 2], y: [C; 2], full: C| [x[0] - y[0], x[1] - y[1], full];
+    let s0 = ql_minus_ll(
+        q(&m[0][0], &m[1][1]),
+        p_ll01(&m[1][0], &m[0][1]),
+        k.half[0],
+        k.top[0],
+    );
+    let s1 = ql_minus_ll(
+        q(&m[0][0], &m[1][2]),
+        p_ll01(&m[1][0], &m[0][2]),
+        k.half[1],
+        k.top[1],
+    );
+    let s2 = ql_minus_ll(
+        q(&m[0][0], &m[1][3]),
+        p_ll01(&m[1][0], &m[0][3]),
+        k.half[2],
+        k.top[2],
+    );
+    let s3 = ll_minus_ll(
+        p_ll01(&m[0][1], &m[1][2]),
+        p_ll01(&m[1][1], &m[0][2]),
+        k.full[0],
+    );
+    let s4 = ll_minus_ll(
+        p_ll01(&m[0][1], &m[1][3]),
+        p_ll01(&m[1][1], &m[0][3]),
+        k.full[1],
+    );
+    let s5 = ll_minus_ll(
+        p_ll01(&m[0][2], &m[1][3]),
+        p_ll01(&m[1][2], &m[0][3]),
+        k.full[2],
+    );
+    let c5 = ql_minus_ll(
+        q(&m[2][2], &m[3][3]),
+        p_ll01(&m[3][2], &m[2][3]),
+        k.half[3],
+        k.top[3],
+    );
+    let c4 = ll_minus_ll(
+        p_ll01(&m[2][1], &m[3][3]),
+        p_ll01(&m[3][1], &m[2][3]),
+        k.full[3],
+    );
+    let c3 = ll_minus_lq(
+        p_ll01(&m[2][1], &m[3][2]),
+        k.half[4],
+        lq(&m[3][1], &m[2][2]),
+        k.top[4],
+    );
+    let c2 = ll_minus_ll(
+        p_ll01(&m[2][0], &m[3][3]),
+        p_ll01(&m[3][0], &m[2][3]),
+        k.full[4],
+    );
+    let c1 = ll_minus_lq(
+        p_ll01(&m[2][0], &m[3][2]),
+        k.half[5],
+        lq(&m[3][0], &m[2][2]),
+        k.top[5],
+    );
+    let c0 = ll_minus_ll(
+        p_ll01(&m[2][0], &m[3][1]),
+        p_ll01(&m[3][0], &m[2][1]),
+        k.full[5],
+    );
+    let mut det = [ZERO; 9];
+    acc_prod(&mut det, &s0, &c5, 1.0);
+    acc_prod(&mut det, &s1, &c4, -1.0);
+    acc_prod(&mut det, &s2, &c3, 1.0);
+    acc_prod(&mut det, &s3, &c2, 1.0);
+    acc_prod(&mut det, &s4, &c1, -1.0);
+    acc_prod(&mut det, &s5, &c0, 1.0);
+    det
+}
+
 /// [`poly_det_general`] for the HWF pattern of λ² coefficients: the same expansion with
 /// the exact-zero terms left out, straight-line (same bits).
 fn poly_det_hwf(m: &[[[C; 3]; 4]; 4]) -> [C; 9] {
@@ -752,6 +909,9 @@ pub struct LateralTrack {
     z2k: Mat4,
     /// Z0 frequency-independent part (complex; web with c_w, support).
     z0k: Mat4,
+    /// Frequency-independent products of det Z(λ) (`None` for a section outside the HWF
+    /// pattern, which then takes the general expansion).
+    det_k: Option<DetConstants>,
 }
 
 impl LateralTrack {
@@ -782,14 +942,27 @@ impl LateralTrack {
             z2k[i][i] += loss * section.torsion[i];
         }
         let z4 = section.bending.map(|b| loss * b);
-        Ok(LateralTrack {
+        let mut track = LateralTrack {
             section,
             web_factor,
             cut_ons_hz,
             z4,
             z2k,
             z0k,
-        })
+            det_k: None,
+        };
+        track.det_k = DetConstants::new(&track.z_poly(0.0), &section.rotary_inertia);
+        Ok(track)
+    }
+
+    /// det Z(λ) as a polynomial in λ (ascending) from the entries `zp` at one frequency,
+    /// with the precomputed frequency-independent products where the pattern allows
+    /// (bit for bit the general expansion).
+    fn det_poly(&self, zp: &[[[C; 3]; 4]; 4]) -> [C; 9] {
+        match &self.det_k {
+            Some(k) => poly_det_hwf_with(zp, k),
+            None => poly_det(zp),
+        }
     }
 
     /// The web factor c_w in use (–) (`docs/model/track.md` §3.7).
@@ -862,7 +1035,7 @@ impl LateralTrack {
     ) -> Result<()> {
         let omega = angular_frequency(freq_hz)?;
         let zp = self.z_poly(omega);
-        let det = poly_det(&zp);
+        let det = self.det_poly(&zp);
         let mut lam = [ZERO; 6];
         aberth_roots(&det[..7], &mut lam, AberthOptions::default())?;
         visit_waves(&zp, &det, &lam, freq_hz, visit).map(|_| ())
@@ -887,7 +1060,7 @@ impl LateralTrack {
     pub fn railhead_receptance(&self, freq_hz: f64) -> Result<LateralReceptance> {
         let omega = angular_frequency(freq_hz)?;
         let zp = self.z_poly(omega);
-        let det = poly_det(&zp);
+        let det = self.det_poly(&zp);
         let mut lam = [ZERO; 6];
         aberth_roots(&det[..7], &mut lam, AberthOptions::default())?;
         let (g, _) = head_block(&zp, &det, &lam, freq_hz, self.section.head_lever_m)?;
@@ -918,7 +1091,7 @@ impl LateralTrack {
     ) -> Result<LateralReceptance> {
         let omega = angular_frequency(freq_hz)?;
         let zp = self.z_poly(omega);
-        let det = poly_det(&zp);
+        let det = self.det_poly(&zp);
         let a = self.section.head_lever_m;
         let mut lam = [ZERO; 6];
         if tracker.start(freq_hz, &mut lam) {
@@ -1641,6 +1814,8 @@ mod tests {
                 let zp = t.z_poly(2.0 * PI * f);
                 let det = poly_det(&zp);
                 assert_eq!(det, poly_det_general(&zp), "{f} Hz: fast poly_det");
+                assert!(t.det_k.is_some());
+                assert_eq!(det, t.det_poly(&zp), "{f} Hz: poly_det with constants");
                 let mut lam = [ZERO; 6];
                 aberth_roots(&det[..7], &mut lam, AberthOptions::default()).unwrap();
                 let (g, _) = head_block(&zp, &det, &lam, f, t.section.head_lever_m).unwrap();
