@@ -1155,8 +1155,9 @@ impl LateralTrack {
 ///
 /// On the 1000-point log grid 20–2500 Hz this recomputes 5.5 % of the frequencies of the
 /// reference (soft-pad) deck and 0.1 % of the hard-pad deck. Elsewhere the warm result
-/// agrees with the cold one to ≤ 1e-12 relative (≈ 2·10⁵ frequencies of 45 decks from
-/// undamped to η = 0.3 and pads ×0.1…×10). The rule is a measured one, not a bound: the
+/// agrees with the cold one to ≤ 1e-12 relative at all but 5 of 370 196 frequencies (38
+/// decks from undamped to η = 0.3, pads ×0.1…×10), to ≤ 8.8e-11 at all. The rule is a
+/// measured one, not a bound: the
 /// matrix Newton step at a root is a sample of the rounding noise of det Z, and where
 /// that noise reaches 1e-10 the cold path's own polish decision is decided by round-off
 /// (its result then moves by up to ~1e-9 under a one-ulp change of the frequency). The
