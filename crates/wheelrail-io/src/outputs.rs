@@ -104,8 +104,7 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
             let zero = Complex64::new(0.0, 0.0);
             let ind = case.point_inputs(Complex64::new(rp.displacement_m, 0.0), zero);
             let inr = case.point_inputs(zero, Complex64::new(rp.rotation_rad, 0.0));
-            for f in freqs {
-                let rail = track.at(*f)?;
+            for rail in track.sweep(freqs)? {
                 let out = case.solve(&rail, &[ind, inr])?;
                 for (s, o) in [(&mut d, &out[0]), (&mut r, &out[1])] {
                     let x = o.x;
@@ -148,8 +147,7 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
         _ => {
             let case = SinglePointCase::new(model, which)?;
             let inputs = case.deck_inputs();
-            for f in freqs {
-                let rail = track.at(*f)?;
+            for rail in track.sweep(freqs)? {
                 let out = case.solve_n(&rail, &inputs)?;
                 for (s, o) in [(&mut d, &out[0]), (&mut r, &out[1])] {
                     let x = o.x;
@@ -213,8 +211,8 @@ pub fn wear_modes(model: &Model, freqs: &[f64]) -> Result<(Vec<WearMatrix>, Vec<
     let case = TwoPointCase::new(model)?;
     let mut ps = Vec::with_capacity(freqs.len());
     let mut ms = Vec::with_capacity(freqs.len());
-    for f in freqs {
-        let (p, m) = case.wear(&track.at(*f)?)?;
+    for rail in track.sweep(freqs)? {
+        let (p, m) = case.wear(&rail)?;
         ps.push(p);
         ms.push(m);
     }
@@ -329,10 +327,7 @@ impl ContactSummary {
 /// `[re, im]` lists over `freqs`, with the calibration and cut-ons.
 pub fn receptance_json(model: &Model, freqs: &[f64]) -> Result<serde_json::Value> {
     let track = Track::new(model)?;
-    let rs = freqs
-        .iter()
-        .map(|f| track.at(*f))
-        .collect::<Result<Vec<_>>>()?;
+    let rs = track.sweep(freqs)?;
     let pick =
         |f: fn(&wheelrail::track::receptance::RailReceptance) -> Complex64| -> Vec<Complex64> {
             rs.iter().map(f).collect()

@@ -27,8 +27,7 @@ fn single_point(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Com
     let case = SinglePointCase::new(model, which)?;
     let inputs = case.deck_inputs();
     let mut acc = Complex64::new(0.0, 0.0);
-    for f in freqs {
-        let rail = track.at(*f)?;
+    for rail in track.sweep(freqs)? {
         for r in case.solve_n(&rail, &inputs)? {
             acc += r.w_w + r.r_theta_m;
         }
@@ -40,8 +39,8 @@ fn wear(model: &Model, freqs: &[f64]) -> Result<Complex64> {
     let track = Track::new(model)?;
     let case = TwoPointCase::new(model)?;
     let mut modes = Vec::with_capacity(freqs.len());
-    for f in freqs {
-        modes.push(case.wear(&track.at(*f)?)?.1);
+    for rail in track.sweep(freqs)? {
+        modes.push(case.wear(&rail)?.1);
     }
     track_modes(&mut modes);
     Ok(modes.iter().map(|m| m.eigenvalues[0]).sum())

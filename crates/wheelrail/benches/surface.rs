@@ -12,7 +12,7 @@ use wheelrail::{Model, Result};
 
 fn surface(model: &Model, freqs: &[f64], ks: &[f64]) -> Result<f64> {
     let track = Track::new(model)?;
-    let rail: Vec<RailReceptance> = freqs.iter().map(|f| track.at(*f)).collect::<Result<_>>()?;
+    let rail: Vec<RailReceptance> = track.sweep_par(freqs)?;
     let z = growth_map(model, ContactModel::HighSpin, ks, &rail)?;
     Ok(z.iter().flatten().sum())
 }

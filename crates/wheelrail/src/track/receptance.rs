@@ -122,6 +122,22 @@ impl Track {
         Ok(out)
     }
 
+    /// [`Track::sweep`] in parallel (rayon, the current pool) over fixed chunks of
+    /// [`Track::PAR_CHUNK`] consecutive frequencies, each swept with its own warm start.
+    /// The chunking does not depend on the number of threads, so the result is the same
+    /// for any thread count (deterministic).
+    pub fn sweep_par(&self, freqs_hz: &[f64]) -> Result<Vec<RailReceptance>> {
+        use rayon::prelude::*;
+        let parts: Vec<Vec<RailReceptance>> = freqs_hz
+            .par_chunks(Self::PAR_CHUNK)
+            .map(|c| self.sweep(c))
+            .collect::<Result<_>>()?;
+        Ok(parts.into_iter().flatten().collect())
+    }
+
+    /// Chunk length of [`Track::sweep_par`].
+    pub const PAR_CHUNK: usize = 256;
+
     /// [`Track::sweep`] into a caller's vector (cleared first; its allocation is reused).
     /// On an error `out` holds the receptances of the frequencies before the failing one.
     ///

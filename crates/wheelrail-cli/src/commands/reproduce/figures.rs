@@ -327,10 +327,7 @@ pub fn all(
     });
     // Fig 7: Re W′ surfaces; receptances once per frequency
     let track = Track::new(model)?;
-    let rail: Vec<RailReceptance> = surface_freqs
-        .iter()
-        .map(|f| track.at(*f))
-        .collect::<Result<_, _>>()?;
+    let rail: Vec<RailReceptance> = track.sweep_par(surface_freqs)?;
     let variants = [
         ("fig7a", "Fig. 7a — Re W′ over frequency and K, conditions of Fig. 2", "Re W′ (high-spin model) over frequency and conformity K for the conditions of Fig. 2 (Δ = 5 µm, ψ = 0.33 mrad). Blue: Re W′ < 0, the ripple grows; red: Re W′ > 0, it is worn away; black line: Re W′ = 0.", with_sets(model, &[])),
         ("fig7b", "Fig. 7b — Re W′, conditions of Fig. 3 (ψ = 0)", "As Fig. 7a with ψ = 0 (conditions of Fig. 3).", with_sets(model, &[("psi", 0.0)])),
