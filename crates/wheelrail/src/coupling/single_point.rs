@@ -86,15 +86,33 @@ pub struct Maps {
     pub creep1: [[Complex64; N]; 3],
 }
 
+/// Columns of x on which the rail loads can depend (L_f is zero for Q′x and M′z: the
+/// point receptance at R ignores longitudinal force and spin moment, coupling.md §1).
+const LOAD_COLS: [usize; 6] = [idx::W2, idx::W3, idx::PHI, idx::THETA, idx::P, idx::QY];
+/// Columns of x on which the creepages depend (rail motion and θ only, coupling.md §2.2).
+const CREEP_COLS: [usize; 4] = [idx::W2, idx::W3, idx::PHI, idx::THETA];
+
 impl Maps {
     fn creep(&self, s: Complex64) -> [[Complex64; N]; 3] {
         let mut m = self.creep0;
         for (row, r1) in m.iter_mut().zip(self.creep1.iter()) {
-            for (v, v1) in row.iter_mut().zip(r1.iter()) {
-                *v += s * v1;
+            for j in CREEP_COLS {
+                row[j] += s * r1[j];
             }
         }
         m
+    }
+
+    /// The sparsity the fast loops rely on: no load on Q′x, M′z; no creepage from P′, Q′.
+    fn has_structure(&self) -> bool {
+        let z = |v: &Complex64| *v == Z;
+        self.load
+            .iter()
+            .all(|r| (0..N).filter(|j| !LOAD_COLS.contains(j)).all(|j| z(&r[j])))
+            && [&self.creep0, &self.creep1].iter().all(|m| {
+                m.iter()
+                    .all(|r| (0..N).filter(|j| !CREEP_COLS.contains(j)).all(|j| z(&r[j])))
+            })
     }
 }
 
@@ -256,11 +274,12 @@ impl SinglePoint {
         let kh = self.hertz_stiffness_n_per_m;
         let lf = &maps.load;
         let xi = maps.creep(s);
+        debug_assert!(maps.has_structure());
         let mut a = [[Z; N]; N];
-        // rows 0–2: u − H_R L_f x = 0
+        // rows 0–2: u − H_R L_f x = 0 (L_f is zero in the Q′x and M′z columns)
         for i in 0..3 {
             a[i][i] = re(1.0);
-            for j in 0..N {
+            for j in LOAD_COLS {
                 let mut acc = Z;
                 for (kk, lrow) in lf.iter().enumerate() {
                     acc += h_r[i][kk] * lrow[j];
@@ -280,10 +299,10 @@ impl SinglePoint {
         a[4][idx::W2] = re(-kh * sa);
         a[4][idx::PHI] = re(kh * rho * sa);
         a[4][idx::W3] = re(kh * ca);
-        // rows 5–7: Q′ − S Ξ x − p P′ = 0
+        // rows 5–7: Q′ − S Ξ x − p P′ = 0 (Ξ acts on w2, w3, φ, θ only)
         for i in 0..3 {
             a[5 + i][5 + i] = re(1.0);
-            for j in 0..N {
+            for j in CREEP_COLS {
                 let mut acc = Z;
                 for (c, xrow) in xi.iter().enumerate() {
                     acc += law.s_matrix[i][c] * xrow[j];
@@ -368,8 +387,8 @@ impl SinglePoint {
     pub fn response_with(&self, maps: &Maps, s: Complex64, x: [Complex64; N]) -> Response {
         let xi = maps.creep(s);
         let lf = &maps.load;
-        let creepage = [0, 1, 2].map(|i| xi[i].iter().zip(x.iter()).map(|(a, b)| a * b).sum());
-        let rail_load = [0, 1, 2].map(|i| lf[i].iter().zip(x.iter()).map(|(a, b)| a * b).sum());
+        let creepage = [0, 1, 2].map(|i| CREEP_COLS.iter().map(|&j| xi[i][j] * x[j]).sum());
+        let rail_load = [0, 1, 2].map(|i| LOAD_COLS.iter().map(|&j| lf[i][j] * x[j]).sum());
         let v = self.speed_m_s;
         let [xx0, xy0, xs0] = self.creepage;
         let st = &self.steady;

@@ -125,14 +125,25 @@ pub fn schur_identity_tail<const N: usize, const K: usize>(
     a: &[[Complex64; N]; N],
 ) -> [[Complex64; K]; K] {
     debug_assert!(K < N);
-    let mut r = [[Complex64::new(0.0, 0.0); K]; K];
+    let zero = Complex64::new(0.0, 0.0);
+    let mut r = [[zero; K]; K];
     for i in 0..K {
-        for j in 0..K {
-            let mut v = a[i][j];
-            for m in K..N {
-                v -= a[i][m] * a[m][j];
+        r[i].copy_from_slice(&a[i][..K]);
+    }
+    // Tail columns that are zero in the leading rows contribute nothing (in the closed
+    // loops only Q′y loads the rail); skip them.
+    for m in K..N {
+        if (0..K).all(|i| a[i][m] == zero) {
+            continue;
+        }
+        for i in 0..K {
+            let f = a[i][m];
+            if f == zero {
+                continue;
             }
-            r[i][j] = v;
+            for j in 0..K {
+                r[i][j] -= f * a[m][j];
+            }
         }
     }
     r
