@@ -67,8 +67,13 @@ def _shape(v: Any) -> tuple | None:
     if isinstance(v, (int, float)):
         return ()
     if isinstance(v, list):
-        inner = {_shape(x) for x in v}
-        if None in inner or len(inner) > 1:
+        shapes = [_shape(x) for x in v]
+        inner: set[tuple] = set()
+        for sh in shapes:
+            if sh is None:
+                return None
+            inner.add(sh)
+        if len(inner) > 1:
             return None
         return (len(v),) + (inner.pop() if inner else ())
     return None

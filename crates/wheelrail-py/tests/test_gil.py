@@ -45,6 +45,6 @@ def test_response_releases_the_gil():
 
 
 def test_sweep_releases_the_gil():
-    cases = wheelrail.sweep_cases({"contact.conformity": "20:100:40"}, freq_hz="20:2500:100")
+    cases = wheelrail.sweep_cases({"contact.conformity": "20:100:40"}, freq_hz="20:2500:1000")
     during, idle = _progress_during(lambda: wheelrail.solve_cases(cases, threads=1))
     assert during > 0.2 * idle, (during, idle)

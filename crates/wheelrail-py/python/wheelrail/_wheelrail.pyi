@@ -6,7 +6,7 @@ the public API in ``wheelrail`` wraps them in :class:`wheelrail.Result`.
 """
 
 import os
-from typing import Any, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -15,6 +15,26 @@ _Deck = Union[str, os.PathLike[str], Mapping[str, Any], None]
 _Set = Union[Mapping[str, Union[float, int, bool, str]], Sequence[str], None]
 _Freq = Union[None, str, float, Sequence[float], npt.NDArray[np.float64]]
 
+__all__ = [
+    "DeckError",
+    "ComputationError",
+    "__version__",
+    "DEFAULT_MAX_FREQ_HZ",
+    "DEFAULT_CHUNK_SIZE",
+    "SweepCases",
+    "deck",
+    "deck_toml",
+    "contact",
+    "receptance",
+    "creep",
+    "response",
+    "wear_modes",
+    "stability",
+    "sweep_cases",
+    "solve_case",
+    "solve_cases",
+    "presets",
+]
 __version__: str
 #: Default upper end of the stability contour (Hz).
 DEFAULT_MAX_FREQ_HZ: float
@@ -27,12 +47,13 @@ class DeckError(ValueError):
 class ComputationError(RuntimeError):
     """A failed computation; the command line's message (exit 1)."""
 
+@final
 class SweepCases:
     """The indexed, picklable, self-contained list of the cases of a sweep."""
 
-    def __init__(
-        self, plan: str, base_sets: Sequence[str], quantity: Sequence[str] = ...
-    ) -> None: ...
+    def __new__(
+        cls, plan: str, base_sets: Sequence[str], quantity: Sequence[str] = ...
+    ) -> "SweepCases": ...
     def __len__(self) -> int: ...
     @property
     def plan(self) -> str:
