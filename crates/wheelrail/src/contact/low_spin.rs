@@ -111,6 +111,17 @@ pub struct LowSpinLaw {
     pub secant_factor: f64,
     /// Steady forces (M_z0 = 0; W0 = −V(Q_x0 ξx0 + Q_y0 ξy0)).
     pub steady: SteadyForces,
+    /// Frequency-independent parts of the linearisation, computed once in `new`:
+    /// secant and tangent matrices and the load term (used by `linearise` per frequency).
+    cache: LinearCache,
+}
+
+/// The frequency-independent parts of a low-spin linearisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LinearCache {
+    secant: [[f64; 3]; 2],
+    tangent: [[f64; 3]; 2],
+    load: [f64; 2],
 }
 
 impl LowSpinLaw {
@@ -145,7 +156,7 @@ impl LowSpinLaw {
         ];
         let sat = she_saturation(f_lin, mu * hertz.load_n);
         let [qx0, qy0] = sat.force_n;
-        Ok(LowSpinLaw {
+        let mut law = LowSpinLaw {
             hertz,
             kalker,
             coefficients,
@@ -162,7 +173,18 @@ impl LowSpinLaw {
                 mz0_nm: 0.0,
                 w0_w: -v * (qx0 * xi_x + qy0 * xi_y),
             },
-        })
+            cache: LinearCache {
+                secant: [[0.0; 3]; 2],
+                tangent: [[0.0; 3]; 2],
+                load: [0.0; 2],
+            },
+        };
+        law.cache = LinearCache {
+            secant: law.secant(),
+            tangent: law.tangent(),
+            load: law.load_derivative(),
+        };
+        Ok(law)
     }
 
     /// The single-point law of a model: conformal geometry (K, α, λ, R1, ρ), Hertz with
@@ -279,8 +301,8 @@ impl LowSpinLaw {
         let kappa = reduced_frequency(freq_hz, self.hertz.a_m, self.speed_m_s)?;
         let (ra, rb) = transient_factors(transient, kappa)?;
         let m = match linearisation {
-            Linearisation::Secant => self.secant(),
-            Linearisation::Tangent => self.tangent(),
+            Linearisation::Secant => self.cache.secant,
+            Linearisation::Tangent => self.cache.tangent,
         };
         let mut law = LinearisedLaw::zero();
         for (row, mr) in law.s_matrix.iter_mut().zip(m.iter()) {
@@ -288,7 +310,7 @@ impl LowSpinLaw {
             row[1] = ra * mr[1];
             row[2] = rb * mr[2];
         }
-        let p = self.load_derivative();
+        let p = self.cache.load;
         law.load_term = [
             Complex64::new(p[0], 0.0),
             Complex64::new(p[1], 0.0),

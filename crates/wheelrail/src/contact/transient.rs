@@ -209,16 +209,19 @@ impl Chebyshev {
 
     fn eval(&self, kappa: f64) -> (Complex64, Complex64) {
         let x = 2.0 * kappa / CHEB_KAPPA_MAX - 1.0;
-        let clenshaw = |c: &[Complex64; CHEB_DEGREE]| {
-            let (mut b1, mut b2) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-            for cj in c.iter().skip(1).rev() {
-                let b0 = cj + b1 * (2.0 * x) - b2;
-                b2 = b1;
-                b1 = b0;
-            }
-            c[0] + b1 * x - b2
-        };
-        (clenshaw(&self.ra), clenshaw(&self.rb))
+        // both Clenshaw recurrences in one pass
+        let z = Complex64::new(0.0, 0.0);
+        let (mut a1, mut a2, mut b1, mut b2) = (z, z, z, z);
+        let x2 = 2.0 * x;
+        for j in (1..CHEB_DEGREE).rev() {
+            let a0 = self.ra[j] + a1 * x2 - a2;
+            a2 = a1;
+            a1 = a0;
+            let b0 = self.rb[j] + b1 * x2 - b2;
+            b2 = b1;
+            b1 = b0;
+        }
+        (self.ra[0] + a1 * x - a2, self.rb[0] + b1 * x - b2)
     }
 }
 
