@@ -178,3 +178,23 @@ fn bad_vary_is_refused_with_the_key() {
     assert!(e.contains("contact.conformity"), "{e}");
     assert!(!Path::new("/nonexistent-never-created").exists());
 }
+
+#[test]
+fn unknown_quantity_is_refused() {
+    let out = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+        .args([
+            "sweep",
+            "--vary",
+            "contact.friction=0.2,0.4",
+            "--quantity",
+            "w_ww",
+            "--out",
+            "/nonexistent-q",
+        ])
+        .output()
+        .expect("run");
+    assert_eq!(out.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains("--quantity w_ww") && e.contains("w_w"), "{e}");
+    assert!(!Path::new("/nonexistent-q").exists());
+}

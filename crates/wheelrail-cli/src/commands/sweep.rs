@@ -128,6 +128,20 @@ impl SweepCmd {
             None => None,
         };
         let freqs = plan.frequencies_hz();
+        if !self.quantity.is_empty() {
+            // refuse unknown quantity names before any work (they would give no rows)
+            let (_, m) = plan.case_deck(&base, 0)?;
+            let known = wheelrail_io::outputs::compute(&m, which, &freqs[..1])?.combined();
+            for q in &self.quantity {
+                if !known.contains_key(q.as_str()) {
+                    return Err(CliError::Usage(format!(
+                        "--quantity {q}: not a quantity of the {} model; known: {}",
+                        which.name(),
+                        known.keys().copied().collect::<Vec<_>>().join(", ")
+                    )));
+                }
+            }
+        }
         let opts = RunOptions {
             shard,
             threads: self.threads,
