@@ -410,6 +410,47 @@ impl Deck {
     }
 }
 
+/// Apply a frequency-grid override `START:STOP:N` (Hz) to `base` (spacing unchanged), as
+/// the command line's `--freq` and the Python `freq_hz="START:STOP:N"` do. The error text
+/// names the argument and the expected form.
+pub fn parse_freq_grid(
+    spec: &str,
+    base: wheelrail::params::FrequencyGrid,
+) -> Result<wheelrail::params::FrequencyGrid, String> {
+    let parts: Vec<&str> = spec.split(':').collect();
+    let bad = |why: &str| {
+        format!(
+            "--freq {spec}: {why}; expected START:STOP:N with 0 < START < STOP (Hz) and N ≥ 2, e.g. --freq 20:2500:500"
+        )
+    };
+    if parts.len() != 3 {
+        return Err(bad("need three fields"));
+    }
+    let start: f64 = parts[0]
+        .trim()
+        .parse()
+        .map_err(|_| bad("START is not a number"))?;
+    let stop: f64 = parts[1]
+        .trim()
+        .parse()
+        .map_err(|_| bad("STOP is not a number"))?;
+    let n: usize = parts[2]
+        .trim()
+        .parse()
+        .map_err(|_| bad("N is not a whole number"))?;
+    if !(start.is_finite() && stop.is_finite() && start > 0.0 && stop > start) {
+        return Err(bad("need 0 < START < STOP"));
+    }
+    if !(2..=10_000_000).contains(&n) {
+        return Err(bad("N must be from 2 to 10000000"));
+    }
+    let mut g = base;
+    g.start_hz = start;
+    g.stop_hz = stop;
+    g.points = n;
+    Ok(g)
+}
+
 fn convert(param: &Param, value: &DeValue<'_>, origin: &Origin) -> Result<Value, DeckError> {
     let key = param.key;
     let allowed = param.kind.describe(param.unit);

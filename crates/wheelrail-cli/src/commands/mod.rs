@@ -46,36 +46,7 @@ impl FreqArgs {
     pub fn grid(&self, deck_grid: FrequencyGrid) -> Result<FrequencyGrid, CliError> {
         let mut g = deck_grid;
         if let Some(spec) = &self.freq {
-            let parts: Vec<&str> = spec.split(':').collect();
-            let bad = |why: &str| {
-                CliError::Usage(format!(
-                    "--freq {spec}: {why}; expected START:STOP:N with 0 < START < STOP (Hz) and N ≥ 2, e.g. --freq 20:2500:500"
-                ))
-            };
-            if parts.len() != 3 {
-                return Err(bad("need three fields"));
-            }
-            let start: f64 = parts[0]
-                .trim()
-                .parse()
-                .map_err(|_| bad("START is not a number"))?;
-            let stop: f64 = parts[1]
-                .trim()
-                .parse()
-                .map_err(|_| bad("STOP is not a number"))?;
-            let n: usize = parts[2]
-                .trim()
-                .parse()
-                .map_err(|_| bad("N is not a whole number"))?;
-            if !(start.is_finite() && stop.is_finite() && start > 0.0 && stop > start) {
-                return Err(bad("need 0 < START < STOP"));
-            }
-            if !(2..=10_000_000).contains(&n) {
-                return Err(bad("N must be from 2 to 10000000"));
-            }
-            g.start_hz = start;
-            g.stop_hz = stop;
-            g.points = n;
+            g = wheelrail_io::deck::parse_freq_grid(spec, g).map_err(CliError::Usage)?;
         }
         if self.freq_linear {
             g.spacing = Spacing::Linear;
