@@ -163,6 +163,10 @@ fn response_json_has_the_contract_keys() {
             }
         }
         assert_eq!(v["verdict"].as_array().map(|a| a.len()), Some(20));
+        assert_eq!(v["units"]["xi_s"], "1/m");
+        assert_eq!(v["units"]["p_n"], "N");
+        assert_eq!(v["units"]["r_theta_m"], "m");
+        assert_eq!(v["units"]["w_term_mz0_xis"], "W");
     }
     let v = json(&[
         "response",

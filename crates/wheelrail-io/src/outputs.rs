@@ -410,6 +410,32 @@ fn verdicts(w: &[Complex64]) -> Vec<&'static str> {
     w.iter().map(|z| Verdict::of(*z).name()).collect()
 }
 
+/// The unit of each response quantity (SI; "-" for dimensionless). Names carry their
+/// unit as a suffix (`_n`, `_m`, `_rad`, `_nm`, `_w`); the exceptions are the creepages
+/// (`xi_x`, `xi_y`, `xi_ya`, `xi_yb` dimensionless, `xi_s` in 1/m) and the six W′ terms
+/// `w_term_*` (W).
+pub fn quantity_unit(name: &str) -> &'static str {
+    match name {
+        "xi_s" => "1/m",
+        n if n.starts_with("xi_") => "-",
+        n if n.starts_with("w_term_") => "W",
+        n if n.ends_with("_nm") => "N m",
+        n if n.ends_with("_n") => "N",
+        n if n.ends_with("_rad") => "rad",
+        n if n.ends_with("_m") => "m",
+        n if n.ends_with("_w") => "W",
+        _ => "-",
+    }
+}
+
+fn units_of(s: &Series) -> serde_json::Value {
+    serde_json::Value::Object(
+        s.keys()
+            .map(|k| (k.to_string(), json!(quantity_unit(k))))
+            .collect(),
+    )
+}
+
 /// `wheelrail response --json`: the resolved deck, the steady state, and the responses
 /// to Δ alone, ψ alone and both (their sum), with the Frederick–Valdivia verdicts.
 pub fn response_json(
@@ -430,6 +456,7 @@ pub fn response_json(
         "response": series_json(&comb),
         "response_displacement": series_json(&set.displacement),
         "response_rotation": series_json(&set.rotation),
+        "units": units_of(&comb),
         "verdict": verdicts(&comb["w_w"]),
         "verdict_displacement": verdicts(&set.displacement["w_w"]),
         "verdict_rotation": verdicts(&set.rotation["w_w"]),

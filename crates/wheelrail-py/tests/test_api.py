@@ -91,8 +91,11 @@ TWO = {"w2_m", "w3_m", "phi_rad", "pa_n", "pb_n", "qxa_n", "qya_n", "qxb_n", "qy
 def test_response(model):
     r = wheelrail.response(model, freq_hz=F)
     assert set(r) == {"model", "deck", "steady", "frequency_hz", "input", "response",
-                      "response_displacement", "response_rotation", "verdict",
+                      "response_displacement", "response_rotation", "units", "verdict",
                       "verdict_displacement", "verdict_rotation"}
+    assert set(r.units) == set(r.response)
+    if model != "two-point":
+        assert r.units["xi_s"] == "1/m" and r.units["xi_x"] == "-" and r.units["mz_nm"] == "N m"
     assert r.model == model
     names = TWO if model == "two-point" else SINGLE
     for group in ["response", "response_displacement", "response_rotation"]:

@@ -291,7 +291,8 @@ def response(
         ``qxa_n``, ``qya_n``, ``qxb_n``, ``qyb_n``, ``xi_ya``, ``xi_yb``, ``t_n``,
         ``n_n``, ``m_nm``, ``wa_w``, ``wb_w``, ``w_w``. ``response_displacement`` and
         ``response_rotation``: the same for Delta alone and psi alone (their sum is
-        ``response``). ``verdict``, ``verdict_displacement``, ``verdict_rotation``: the
+        ``response``). ``units``: the SI unit of each quantity (``xi_s`` is in 1/m, the
+        other creepages are dimensionless). ``verdict``, ``verdict_displacement``, ``verdict_rotation``: the
         Frederick-Valdivia verdict (sign of Re W') per frequency, lists of str.
     """
     return _wrap(
