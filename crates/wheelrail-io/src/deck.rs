@@ -410,6 +410,16 @@ impl Deck {
     }
 }
 
+/// `f` if it is a finite frequency > 0 Hz, else the error text `"{label} {f} must be a
+/// finite frequency > 0 Hz"` (one message for the command line and the Python package).
+pub fn check_frequency_hz(label: &str, f: f64) -> Result<f64, String> {
+    if f.is_finite() && f > 0.0 {
+        Ok(f)
+    } else {
+        Err(format!("{label} {f} must be a finite frequency > 0 Hz"))
+    }
+}
+
 /// Apply a frequency-grid override `START:STOP:N` (Hz) to `base` (spacing unchanged), as
 /// the command line's `--freq` and the Python `freq_hz="START:STOP:N"` do. The error text
 /// names the argument and the expected form.

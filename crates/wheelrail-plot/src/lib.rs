@@ -37,6 +37,7 @@
 //! ```
 //! use wheelrail_plot::{Axis, Figure, LineStyle, Panel, Series};
 //!
+//! # fn main() -> Result<(), wheelrail_plot::Error> {
 //! let f: Vec<f64> = (0..200).map(|k| 20.0 * 1.025f64.powi(k)).collect();
 //! let p: Vec<f64> = f.iter().map(|f| 1e3 + 2.0 * f).collect();
 //! let q: Vec<f64> = f.iter().map(|f| 5e2 + 0.1 * f).collect();
@@ -47,10 +48,12 @@
 //! let phase = Panel::phase("", Axis::log("frequency (Hz)"), "phase (°)")
 //!     .with_series(Series::new("P′", f.clone(), ph));
 //! let fig = Figure::new("Fig. 1", (1200, 900)).with_grid(2, 1).with_plot(amplitude).with_plot(phase);
-//! let svg = fig.to_svg().unwrap();
+//! let svg = fig.to_svg()?;
 //! assert!(svg.contains("stroke-dasharray") && svg.contains(">1k</text>"));
-//! let png = fig.to_png_bytes().unwrap();
+//! let png = fig.to_png_bytes()?;
 //! assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+//! # Ok(())
+//! # }
 //! ```
 #![deny(missing_docs)]
 

@@ -353,14 +353,9 @@ fn check_values(v: &[f64]) -> Result<(), Failure> {
             "freq_hz is empty: give at least one frequency (Hz)".into(),
         ));
     }
-    if let Some((i, x)) = v
-        .iter()
-        .enumerate()
-        .find(|(_, x)| !(x.is_finite() && **x > 0.0))
-    {
-        return Err(Failure::Usage(format!(
-            "freq_hz[{i}] = {x} must be a finite frequency > 0 Hz"
-        )));
+    for (i, x) in v.iter().enumerate() {
+        wheelrail_io::deck::check_frequency_hz(&format!("freq_hz[{i}] ="), *x)
+            .map_err(Failure::Usage)?;
     }
     Ok(())
 }

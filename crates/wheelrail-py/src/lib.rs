@@ -209,11 +209,7 @@ fn creep<'py>(
     let input = DeckInput::extract(deck, preset, set)?;
     run_json(py, move || {
         let m = input.load()?.validate()?;
-        if !(freq_hz.is_finite() && freq_hz > 0.0) {
-            return Err(Failure::Usage(format!(
-                "--freq-hz {freq_hz} must be a finite frequency > 0 Hz"
-            )));
-        }
+        wheelrail_io::deck::check_frequency_hz("--freq-hz", freq_hz).map_err(Failure::Usage)?;
         Ok(outputs::creep_json(&m, which, freq_hz)?)
     })
 }

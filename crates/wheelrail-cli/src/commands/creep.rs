@@ -46,12 +46,8 @@ impl CreepCmd {
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
         let deck = super::load_deck(args)?;
         let model = deck.validate()?;
-        if !(self.freq_hz.is_finite() && self.freq_hz > 0.0) {
-            return Err(CliError::Usage(format!(
-                "--freq-hz {} must be a finite frequency > 0 Hz",
-                self.freq_hz
-            )));
-        }
+        wheelrail_io::deck::check_frequency_hz("--freq-hz", self.freq_hz)
+            .map_err(CliError::Usage)?;
         let which = ContactModel::from_name(&self.model)
             .ok_or_else(|| CliError::Usage(format!("unknown model `{}`", self.model)))?;
         if self.json {
