@@ -32,7 +32,7 @@ pub(crate) fn deck<'py>(
     preset: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     run_json(py, move || {
         let d = input.load()?;
         d.validate()?;
@@ -49,7 +49,7 @@ pub(crate) fn deck_toml(
     preset: Option<&Bound<'_, PyAny>>,
     set: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<String> {
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     let text = py.detach(move || -> Result<String, Failure> {
         let d = input.load()?;
         d.validate()?;
@@ -67,7 +67,7 @@ pub(crate) fn contact<'py>(
     preset: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     run_json(py, move || {
         let m = input.load()?.validate()?;
         Ok(ContactSummary::new(&m)?.to_json())
@@ -85,7 +85,7 @@ pub(crate) fn receptance<'py>(
     preset: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     let freq = FreqInput::extract(freq_hz)?;
     run_json(py, move || {
         let m = input.load()?.validate()?;
@@ -106,7 +106,7 @@ pub(crate) fn creep<'py>(
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let which = inputs::model(model)?;
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     run_json(py, move || {
         let m = input.load()?.validate_for(&[which])?;
         wheelrail_io::deck::check_frequency_hz("--freq-hz", freq_hz).map_err(Failure::usage)?;
@@ -128,7 +128,7 @@ pub(crate) fn response<'py>(
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let which = inputs::model(model)?;
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     let freq = FreqInput::extract(freq_hz)?;
     run_json(py, move || {
         let d = input.load()?;
@@ -150,7 +150,7 @@ pub(crate) fn wear_modes<'py>(
     preset: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     let freq = FreqInput::extract(freq_hz)?;
     run_json(py, move || {
         let m = input.load()?.validate_two_point()?;
@@ -200,7 +200,7 @@ pub(crate) fn stability<'py>(
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let which = models(model)?;
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     run_json(py, move || {
         if !(max_freq_hz.is_finite() && max_freq_hz > 10.0) {
             return Err(Failure::usage(format!(

@@ -44,8 +44,10 @@ fn usage(msg: impl Into<String>) -> PyErr {
 }
 
 impl DeckInput {
-    /// Read `deck`, `preset` and `set` from Python.
+    /// Read `deck`, `preset` and `set` from Python, and emit the deck's unit-slip
+    /// warnings ([`DeckInput::warn_unit_slips`]).
     pub fn extract(
+        py: Python<'_>,
         deck: Option<&Bound<'_, PyAny>>,
         preset: Option<&Bound<'_, PyAny>>,
         set: Option<&Bound<'_, PyAny>>,
@@ -79,11 +81,32 @@ impl DeckInput {
             Some(s) if s.is_none() => Vec::new(),
             Some(s) => set_args(s)?,
         };
-        Ok(DeckInput {
+        let input = DeckInput {
             source,
             preset,
             sets,
-        })
+        };
+        input.warn_unit_slips(py)?;
+        Ok(input)
+    }
+
+    /// Emit the warnings of the deck for values that are valid but look like a unit slip
+    /// ([`Deck::unit_slip_warnings`]: the command line's `warning:` lines) as Python
+    /// warnings of category `wheelrail.UnitWarning` (a `UserWarning`), pointing at the
+    /// caller of the `wheelrail` function. A deck that does not load is left to the
+    /// command, which raises its `DeckError`. Under `warnings.simplefilter("error")` the
+    /// warning is raised as an exception.
+    pub fn warn_unit_slips(&self, py: Python<'_>) -> PyResult<()> {
+        let Ok(deck) = self.load() else {
+            return Ok(());
+        };
+        let category = py.get_type::<crate::UnitWarning>();
+        for w in deck.unit_slip_warnings() {
+            let text = std::ffi::CString::new(w.replace('\0', " ")).unwrap_or_default();
+            // stack level 2: the user's call of the function in `wheelrail/__init__.py`
+            PyErr::warn(py, &category, &text, 2)?;
+        }
+        Ok(())
     }
 
     /// The deck: reference state, then preset, then file (or dict), then the sets.

@@ -49,12 +49,20 @@ create_exception!(
     "A computation that failed (no convergence, a singular system, a non-finite result); the command line exits 1 with the same message."
 );
 
+create_exception!(
+    wheelrail,
+    UnitWarning,
+    pyo3::exceptions::PyUserWarning,
+    "A deck value that is valid but looks like a unit slip (a speed above 150 m/s, a Young's modulus below 1e9 Pa, a load below 100 N): the command line's `warning:` line. Deck values are SI."
+);
+
 /// The native module.
 #[pymodule]
 fn _wheelrail(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("DeckError", py.get_type::<DeckError>())?;
     m.add("ComputationError", py.get_type::<ComputationError>())?;
+    m.add("UnitWarning", py.get_type::<UnitWarning>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add(
         "DEFAULT_MAX_FREQ_HZ",

@@ -340,7 +340,7 @@ pub(crate) fn sweep_cases(
     set: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<SweepCases> {
     let which = inputs::model(model)?;
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     let freq = FreqInput::extract(freq_hz)?;
     let quantity: Vec<String> = match quantity {
         None => Vec::new(),
@@ -440,6 +440,24 @@ pub(crate) fn solve_cases<'py>(
     if threads == Some(0) {
         return Err(Failure::usage("threads must be at least 1").into());
     }
+    // as the command line: at most MAX_THREADS_PER_CORE per core, with a warning
+    let threads = match threads {
+        None => None,
+        Some(n) => {
+            let t = sweep::thread_count(Some(n)).map_err(Failure::from)?;
+            if let Some(w) = &t.capped {
+                let text = std::ffi::CString::new(w.replacen("--threads ", "threads=", 1))
+                    .unwrap_or_default();
+                PyErr::warn(
+                    py,
+                    &py.get_type::<pyo3::exceptions::PyRuntimeWarning>(),
+                    &text,
+                    2,
+                )?;
+            }
+            Some(t.threads)
+        }
+    };
     let results = py.detach(|| -> Result<Vec<CaseResult>, Failure> {
         let work = || -> Result<Vec<CaseResult>, Failure> {
             idx.par_iter().map(|&i| c.solve_one(i)).collect()

@@ -32,7 +32,9 @@ Units are SI and named in the keys (``_n`` newtons, ``_m`` metres, ``_rad``,
 
 A bad deck, override or argument raises :class:`DeckError` (a ``ValueError``) with the
 message the command line prints; a failed computation raises :class:`ComputationError`
-(a ``RuntimeError``).
+(a ``RuntimeError``). A value that is valid but looks like a unit slip (a speed above
+150 m/s, a Young's modulus below 1e9 Pa, a load below 100 N) gives the command line's
+warning as a :class:`UnitWarning` (a ``UserWarning``, through :mod:`warnings`).
 
 Sweeps scale out on any executor: :func:`sweep_cases` expands a sweep into an indexed,
 picklable list of cases, :func:`solve_case` solves one (a pure function of the two),
@@ -48,13 +50,14 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _wheelrail as _native
-from ._wheelrail import ComputationError, DeckError, SweepCases
+from ._wheelrail import ComputationError, DeckError, SweepCases, UnitWarning
 
 __all__ = [
     "ComputationError",
     "DeckError",
     "Result",
     "SweepCases",
+    "UnitWarning",
     "combine",
     "contact",
     "creep",

@@ -18,6 +18,7 @@ _Freq = Union[None, str, float, Sequence[float], npt.NDArray[np.float64]]
 __all__ = [
     "DeckError",
     "ComputationError",
+    "UnitWarning",
     "__version__",
     "DEFAULT_MAX_FREQ_HZ",
     "DEFAULT_CHUNK_SIZE",
@@ -46,6 +47,10 @@ class DeckError(ValueError):
 
 class ComputationError(RuntimeError):
     """A failed computation; the command line's message (exit 1)."""
+
+class UnitWarning(UserWarning):
+    """A deck value that is valid but looks like a unit slip; the command line's
+    ``warning:`` line."""
 
 @final
 class SweepCases:
