@@ -24,10 +24,8 @@ struct TempDir(PathBuf);
 
 impl TempDir {
     fn new(name: &str) -> TempDir {
-        let p = std::env::temp_dir().join(format!(
-            "wheelrail-files-cli-{}-{name}",
-            std::process::id()
-        ));
+        let p =
+            std::env::temp_dir().join(format!("wheelrail-files-cli-{}-{name}", std::process::id()));
         let _ = std::fs::remove_dir_all(&p);
         std::fs::create_dir_all(&p).expect("temp dir");
         TempDir(p)
@@ -129,7 +127,12 @@ fn csv_into_a_fifo_is_written_in_place() {
     }
     assert_eq!(
         entries(&d.0),
-        vec!["receptance.csv", "receptance.fifo", "response.csv", "response.fifo"]
+        vec![
+            "receptance.csv",
+            "receptance.fifo",
+            "response.csv",
+            "response.fifo"
+        ]
     );
 }
 
@@ -212,7 +215,10 @@ fn file_errors_name_the_operation_and_the_path() {
     let o = run(&["receptance", "--freq", "20:2500:5", "--csv", s(&ro)]);
     assert_eq!(o.status.code(), Some(1));
     assert!(
-        stderr(&o).starts_with(&format!("error: cannot write `{}`: the file is read-only", ro.display())),
+        stderr(&o).starts_with(&format!(
+            "error: cannot write `{}`: the file is read-only",
+            ro.display()
+        )),
         "{}",
         stderr(&o)
     );
@@ -250,7 +256,9 @@ fn temporary_file_of_a_killed_write_is_removed_by_the_next_write() {
     // the temporary file exists from the start of the write (streamed output)
     let t0 = Instant::now();
     let temp = loop {
-        let t = entries(&d.0).into_iter().find(|n| n.starts_with(".big.csv.tmp-"));
+        let t = entries(&d.0)
+            .into_iter()
+            .find(|n| n.starts_with(".big.csv.tmp-"));
         if let Some(t) = t {
             break Some(t);
         }

@@ -32,7 +32,10 @@ impl Drop for TempDir {
 }
 
 fn run(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().expect("run wheelrail")
+    Command::new(BIN)
+        .args(args)
+        .output()
+        .expect("run wheelrail")
 }
 
 fn stderr(o: &Output) -> String {
@@ -104,7 +107,10 @@ fn merge_prints_a_sentence_and_refuses_what_is_not_a_sweep() {
     let o = run(&["sweep", "merge", s(&a), "--with", s(&b)]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("it differs in model (`low-spin`, not `high-spin`)"), "{e}");
+    assert!(
+        e.contains("it differs in model (`low-spin`, not `high-spin`)"),
+        "{e}"
+    );
     assert!(!e.contains("--force"), "{e}");
 }
 
@@ -123,14 +129,16 @@ fn edited_fingerprint_is_named_and_force_recovers_without_recomputing() {
     let o = run(&["sweep", "merge", s(&a)]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("the manifest was edited or damaged: its fingerprint was edited"), "{e}");
+    assert!(
+        e.contains("the manifest was edited or damaged: its fingerprint was edited"),
+        "{e}"
+    );
     assert!(!e.contains("missing"), "{e}");
     let o = small_sweep(&a, "high-spin", "contact.conformity=20:80:4", &["--force"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let summary: serde_json::Value = serde_json::from_str(
-        stderr(&o).lines().last().expect("summary line"),
-    )
-    .expect("summary JSON");
+    let summary: serde_json::Value =
+        serde_json::from_str(stderr(&o).lines().last().expect("summary line"))
+            .expect("summary JSON");
     assert_eq!(summary["cases_solved"], 0, "the chunks were kept");
     assert_eq!(std::fs::read(a.join("sweep.csv")).expect("merged"), before);
 }
@@ -148,7 +156,8 @@ fn threads_are_capped_with_a_warning() {
     assert!(o.status.success(), "{}", stderr(&o));
     let e = stderr(&o);
     assert!(
-        e.lines().any(|l| l.starts_with("warning: --threads 100000 is more than 8 per core: using ")),
+        e.lines()
+            .any(|l| l.starts_with("warning: --threads 100000 is more than 8 per core: using ")),
         "{e}"
     );
     assert!(t0.elapsed() < Duration::from_secs(30), "{:?}", t0.elapsed());
@@ -202,6 +211,9 @@ fn huge_sweeps_state_their_size_and_are_refused_without_yes() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("2000000 cases") && e.contains("only with --yes"), "{e}");
+    assert!(
+        e.contains("2000000 cases") && e.contains("only with --yes"),
+        "{e}"
+    );
     assert!(!out.exists(), "nothing written");
 }
