@@ -95,7 +95,7 @@ fn friction_must_be_positive() {
         &e,
         &[
             "`contact.friction` = 0 is out of range",
-            "> 0",
+            "≥ 0.001",
             "deck.toml:2:12",
         ],
     );
@@ -109,7 +109,7 @@ fn load_must_be_positive() {
         &e,
         &[
             "`contact.load_n` = -50e3 is out of range",
-            "> 0 N",
+            "≥ 1 N",
             "deck.toml:2:10",
         ],
     );
@@ -123,7 +123,7 @@ fn speed_must_be_positive() {
         &e,
         &[
             "`contact.speed_m_s` = 0.0 is out of range",
-            "> 0 m/s",
+            "≥ 0.001 m/s",
             "deck.toml:2",
         ],
     );
@@ -141,7 +141,7 @@ fn negative_stiffness_is_refused() {
         &e,
         &[
             "`support.soft.pad_vertical_stiffness_n_per_m2` = -5e7 is out of range",
-            "> 0 N/m^2",
+            "≥ 500000 N/m^2",
             "deck.toml:2",
         ],
     );

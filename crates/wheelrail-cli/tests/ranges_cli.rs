@@ -204,17 +204,19 @@ fn check(o: &Outcome, budget: Duration, json: bool) -> Option<String> {
     None
 }
 
-/// Run `jobs` on two threads; returns the failures and the slowest runs.
+/// Run `jobs` on two threads; returns the failures, the slowest runs and the runs that
+/// exited 1 (a failed computation), each with its first error line.
 fn run_all(
     jobs: Vec<(Vec<String>, Duration, bool)>,
     tag: &str,
-) -> (Vec<String>, Vec<(f64, String)>) {
+) -> (Vec<String>, Vec<(f64, String)>, Vec<String>) {
     let next = AtomicUsize::new(0);
     let failures = Mutex::new(Vec::new());
     let times = Mutex::new(Vec::new());
+    let failed = Mutex::new(Vec::new());
     std::thread::scope(|s| {
         for w in 0..2 {
-            let (next, failures, times, jobs) = (&next, &failures, &times, &jobs);
+            let (next, failures, times, failed, jobs) = (&next, &failures, &times, &failed, &jobs);
             s.spawn(move || loop {
                 let i = next.fetch_add(1, Ordering::Relaxed);
                 let Some((args, budget, json)) = jobs.get(i) else {
@@ -252,6 +254,15 @@ fn run_all(
                         .expect("lock")
                         .push(format!("{}: {why}", args.join(" ")));
                 }
+                if o.code == Some(1) {
+                    let err = String::from_utf8_lossy(&o.stderr);
+                    let first = err.lines().find(|l| !l.starts_with("warning: "));
+                    failed.lock().expect("lock").push(format!(
+                        "{}: {}",
+                        args.join(" "),
+                        first.unwrap_or("")
+                    ));
+                }
                 times
                     .lock()
                     .expect("lock")
@@ -262,7 +273,11 @@ fn run_all(
     let mut t = times.into_inner().expect("lock");
     t.sort_by(|a, b| b.0.total_cmp(&a.0));
     t.truncate(5);
-    (failures.into_inner().expect("lock"), t)
+    (
+        failures.into_inner().expect("lock"),
+        t,
+        failed.into_inner().expect("lock"),
+    )
 }
 
 /// Reference time of a command on the reference deck, measured as the jobs run: two
@@ -347,13 +362,24 @@ fn every_command_at_both_ends_of_every_key() {
         }
     }
     let n = jobs.len();
-    let (failures, slowest) = run_all(jobs, "keys");
+    let (failures, slowest, failed) = run_all(jobs, "keys");
     eprintln!("{n} runs; slowest: {slowest:#?}");
     assert!(
         failures.is_empty(),
         "{} of {n} runs failed:\n{}",
         failures.len(),
         failures.join("\n")
+    );
+    // Every end of every key's range computes (exit 0) or is refused by the deck with a
+    // message naming the key (exit 2, a joint constraint): an end where the computation
+    // fails (exit 1, e.g. "singular system", "polynomial coefficients = NaN") is a bound
+    // to narrow, with its reason in the key's meaning (docs/model/deck_bounds.md). Before
+    // the bounds, 30 keys failed so at 1e-300 or 1e300 (part 1's notes on issue 16).
+    assert!(
+        failed.is_empty(),
+        "{} of {n} runs failed to compute at an end of a key's range:\n{}",
+        failed.len(),
+        failed.join("\n")
     );
 }
 
@@ -437,7 +463,7 @@ fn frequency_arguments_at_their_ends() {
             )
         })
         .collect();
-    let (failures, _) = run_all(jobs, "args");
+    let (failures, _, _) = run_all(jobs, "args");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
@@ -485,7 +511,7 @@ fn reproduce_at(keys: &[&str]) {
         }
     }
     let n = jobs.len();
-    let (failures, slowest) = run_all(jobs, "reproduce");
+    let (failures, slowest, _) = run_all(jobs, "reproduce");
     eprintln!("{n} runs; slowest: {slowest:#?}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -564,13 +564,34 @@ pub const SLIP_MODULUS_PA: f64 = 1e9;
 /// Loads below this look like kN or tonnes given as N (N).
 pub const SLIP_LOAD_N: f64 = 100.0;
 
-/// `f` if it is a finite frequency > 0 Hz, else the error text `"{label} {f} must be a
-/// finite frequency > 0 Hz"` (one message for the command line and the Python package).
+/// Highest frequency of any grid, `--freq-hz` or `--max-freq-hz` (Hz): 1 THz, far above
+/// any rail or contact dynamics; beyond about 1e15 Hz the track's dispersion polynomials
+/// cannot be solved in double precision (docs/model/deck_bounds.md §2).
+pub const MAX_FREQUENCY_HZ: f64 = 1e12;
+
+/// `f` if it is a finite frequency > 0 Hz and ≤ [`MAX_FREQUENCY_HZ`], else the error text
+/// `"{label} {f} must be a finite frequency > 0 Hz and ≤ 1e12 Hz"` (one message for the
+/// command line and the Python package).
 pub fn check_frequency_hz(label: &str, f: f64) -> Result<f64, String> {
-    if f.is_finite() && f > 0.0 {
+    if f.is_finite() && f > 0.0 && f <= MAX_FREQUENCY_HZ {
         Ok(f)
     } else {
-        Err(format!("{label} {f} must be a finite frequency > 0 Hz"))
+        Err(format!(
+            "{label} {f} must be a finite frequency > 0 Hz and ≤ {MAX_FREQUENCY_HZ:e} Hz (deck_bounds.md)"
+        ))
+    }
+}
+
+/// `f` if it is a valid upper end of the stability contour, `--max-freq-hz` (finite,
+/// > 10 Hz and ≤ [`MAX_FREQUENCY_HZ`]), else the error text (one message for the command
+/// line and the Python package).
+pub fn check_max_freq_hz(f: f64) -> Result<f64, String> {
+    if f.is_finite() && f > 10.0 && f <= MAX_FREQUENCY_HZ {
+        Ok(f)
+    } else {
+        Err(format!(
+            "--max-freq-hz {f} must be > 10 Hz and ≤ {MAX_FREQUENCY_HZ:e} Hz (deck_bounds.md)"
+        ))
     }
 }
 
@@ -584,7 +605,7 @@ pub fn parse_freq_grid(
     let parts: Vec<&str> = spec.split(':').collect();
     let bad = |why: &str| {
         format!(
-            "--freq {}: {why}; expected START:STOP:N with 0 < START < STOP (Hz) and N ≥ 2, e.g. --freq 20:2500:500",
+            "--freq {}: {why}; expected START:STOP:N with 0 < START < STOP ≤ {MAX_FREQUENCY_HZ:e} (Hz) and N ≥ 2, e.g. --freq 20:2500:500",
             clip(spec)
         )
     };
@@ -605,6 +626,9 @@ pub fn parse_freq_grid(
         .map_err(|_| bad("N is not a whole number"))?;
     if !(start.is_finite() && stop.is_finite() && start > 0.0 && stop > start) {
         return Err(bad("need 0 < START < STOP"));
+    }
+    if stop > MAX_FREQUENCY_HZ {
+        return Err(bad(&format!("STOP above {MAX_FREQUENCY_HZ:e} Hz")));
     }
     if !(2..=10_000_000).contains(&n) {
         return Err(bad("N must be from 2 to 10000000"));
@@ -781,7 +805,7 @@ mod tests {
             o => panic!("wrong origin {o:?}"),
         }
         assert!(err.message.contains("contact.load_n"));
-        assert!(err.message.contains("> 0 N"));
+        assert!(err.message.contains("≥ 1 N"), "{}", err.message);
     }
 
     #[test]

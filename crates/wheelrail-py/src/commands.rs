@@ -202,11 +202,7 @@ pub(crate) fn stability<'py>(
     let which = models(model)?;
     let input = DeckInput::extract(py, deck, preset, set)?;
     run_json(py, move || {
-        if !(max_freq_hz.is_finite() && max_freq_hz > 10.0) {
-            return Err(Failure::usage(format!(
-                "--max-freq-hz {max_freq_hz} must be > 10 Hz"
-            )));
-        }
+        wheelrail_io::deck::check_max_freq_hz(max_freq_hz).map_err(Failure::usage)?;
         let d = input.load()?;
         d.validate_for(&which)?;
         let rows = outputs::stability_rows(&d, &which, sweep, max_freq_hz)?;

@@ -27,7 +27,9 @@ pub struct ResponseCmd {
     #[arg(long)]
     json: bool,
     /// Write a tidy CSV (frequency, input, quantity, re, im, magnitude, phase), atomically,
-    /// streamed in blocks of 65536 frequencies (a FIFO or device is written directly).
+    /// streamed in blocks of 65536 frequencies (a FIFO or device is written directly); a
+    /// larger grid's rows come block after block, each in the order input, quantity,
+    /// frequency.
     #[arg(long, value_name = "FILE")]
     csv: Option<std::path::PathBuf>,
 }

@@ -26,12 +26,7 @@ pub struct StabilityCmd {
 impl StabilityCmd {
     /// Run.
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
-        if !(self.max_freq_hz.is_finite() && self.max_freq_hz > 10.0) {
-            return Err(CliError::Usage(format!(
-                "--max-freq-hz {} must be > 10 Hz",
-                self.max_freq_hz
-            )));
-        }
+        wheelrail_io::deck::check_max_freq_hz(self.max_freq_hz).map_err(CliError::Usage)?;
         let deck = super::load_deck(args)?;
         let models: Vec<ContactModel> = if self.model.is_empty() {
             ContactModel::ALL.to_vec()

@@ -4,6 +4,7 @@ use crate::deck::{Deck, DeckError, Origin};
 use crate::spec::{self};
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
+use wheelrail::case::ContactModel;
 use wheelrail::Model;
 
 use super::*;
@@ -233,7 +234,8 @@ impl SweepPlan {
 
     /// The deck of case `i`: a clone of `base` (which already holds preset and deck
     /// file) with the base overrides and the case's values applied, and its validated
-    /// model. Errors name the case and its values.
+    /// model ([`Deck::validate_for`] the plan's model: with the two-point geometry when it
+    /// is `two-point`). Errors name the case and its values.
     pub fn case_deck(&self, base: &Deck, i: usize) -> Result<(Deck, Model), DeckError> {
         let Some(case) = self.case(i) else {
             return Err(DeckError {
@@ -262,7 +264,11 @@ impl SweepPlan {
             };
             deck.apply_set(&arg).map_err(in_case)?;
         }
-        let model = deck.validate().map_err(in_case)?;
+        // validated for the plan's model: the two-point geometry is checked when the
+        // two-point model is solved, with the deck's message naming the varied key
+        // (`Deck::validate_for`; before, a swept `contact.location_rad` failed in the core)
+        let models: Vec<ContactModel> = ContactModel::from_name(&self.model).into_iter().collect();
+        let model = deck.validate_for(&models).map_err(in_case)?;
         Ok((deck, model))
     }
 

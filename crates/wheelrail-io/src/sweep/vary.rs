@@ -1,6 +1,6 @@
 //! Sweeps: varied keys.
 
-use crate::deck::{Deck, DeckError, Origin};
+use crate::deck::{clip, Deck, DeckError, Origin};
 use crate::spec::{self, Kind, Param, Value};
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
@@ -45,7 +45,8 @@ pub struct Vary {
 
 pub(super) fn vary_error(arg: &str, message: String, help: Option<String>) -> DeckError {
     DeckError {
-        message: format!("--vary {arg}: {message}"),
+        // the argument echoed clipped, as the deck echoes values (issue 16 item 9)
+        message: format!("--vary {}: {message}", clip(arg)),
         origin: Origin::Default,
         help,
     }
@@ -60,7 +61,8 @@ pub(super) fn varied_param(key: &str, arg: &str) -> Result<&'static Param, DeckE
         Some(p) if p.key.starts_with("frequency.") => Err(vary_error(
             arg,
             format!(
-                "`{key}` cannot be varied: the frequency grid is the sweep's own axis (give it as the sweep's frequency grid)"
+                "`{}` cannot be varied: the frequency grid is the sweep's own axis (give it as the sweep's frequency grid)",
+                clip(key)
             ),
             None,
         )),
@@ -70,7 +72,7 @@ pub(super) fn varied_param(key: &str, arg: &str) -> Result<&'static Param, DeckE
             let probe = Deck::new().apply_set(&format!("{key}=0"));
             let (message, help) = match probe {
                 Err(e) => (e.message, e.help),
-                Ok(()) => (format!("unknown key `{key}`"), None),
+                Ok(()) => (format!("unknown key `{}`", clip(key)), None),
             };
             Err(vary_error(arg, message, help))
         }
@@ -100,8 +102,13 @@ pub(super) fn canonical_value(
         ));
     }
     let mut deck = Deck::new();
-    deck.apply_set(&set_arg(param, raw))
-        .map_err(|e| vary_error(arg, format!("value `{raw}` refused: {}", e.message), e.help))?;
+    deck.apply_set(&set_arg(param, raw)).map_err(|e| {
+        vary_error(
+            arg,
+            format!("value `{}` refused: {}", clip(raw), e.message),
+            e.help,
+        )
+    })?;
     match deck.value(param.key) {
         Some(Value::Float(x)) => Ok(spec::format_float(x)),
         Some(Value::Int(i)) => Ok(i.to_string()),
@@ -119,14 +126,14 @@ pub(super) fn grid_number(text: &str, what: &str, arg: &str) -> Result<f64, Deck
     let x: f64 = t.parse().map_err(|_| {
         vary_error(
             arg,
-            format!("{what} `{t}` is not a number"),
+            format!("{what} `{}` is not a number", clip(t)),
             Some(VARY_HELP.into()),
         )
     })?;
     if !x.is_finite() {
         return Err(vary_error(
             arg,
-            format!("{what} `{t}` is not finite"),
+            format!("{what} `{}` is not finite", clip(t)),
             Some(VARY_HELP.into()),
         ));
     }
@@ -193,7 +200,7 @@ impl Vary {
                 if parts.len() != 3 {
                     return Err(vary_error(
                         arg,
-                        format!("a grid needs START:STOP:N, found `{rhs}`"),
+                        format!("a grid needs START:STOP:N, found `{}`", clip(rhs)),
                         Some(VARY_HELP.into()),
                     ));
                 }
@@ -203,7 +210,7 @@ impl Vary {
                 let points: usize = n_text.parse().map_err(|_| {
                     vary_error(
                         arg,
-                        format!("N `{n_text}` is not a whole number ≥ 1"),
+                        format!("N `{}` is not a whole number ≥ 1", clip(n_text)),
                         Some(VARY_HELP.into()),
                     )
                 })?;
