@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use serde_json::json;
 use wheelrail::case::ContactModel;
+use wheelrail_io::outputs::stream::{self, SWEEP_MAX_FREQUENCIES};
 use wheelrail_io::outputs::sweep_rows;
 use wheelrail_io::sweep::{self, FrequencyAxis, RunOptions, Shard, SweepPlan, Vary};
 
@@ -13,8 +14,15 @@ use crate::output::errln;
 use crate::{CliError, DeckArgs};
 
 /// Sweep deck keys over a grid; `wheelrail sweep merge DIR` joins the chunks (and shards).
+///
+/// The size is stated on standard error before the run; more than 1000000 cases need
+/// `--yes`, more than 100000000 are refused. Each case's rows are held until its chunk is
+/// written (about 3 kB per frequency and case): at most 100000 frequencies.
 #[derive(clap::Args, Debug)]
-#[command(args_conflicts_with_subcommands = true)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    after_help = "Size and memory: the size (cases × frequencies) is stated on standard error before the run (unless --quiet); more than 1000000 cases need --yes, more than 100000000 are refused. Each case's rows are held until its chunk is written (about 3 kB per frequency and case): at most 100000 frequencies. Threads: at most 8 per core."
+)]
 pub struct SweepCmd {
     #[command(subcommand)]
     merge: Option<SweepSub>,
@@ -30,10 +38,11 @@ pub struct SweepCmd {
     /// Output directory (chunks, manifest sweep.json, merged sweep.csv).
     #[arg(long, default_value = "sweep-out")]
     out: PathBuf,
-    /// Worker threads (default: all cores).
+    /// Worker threads (default: all cores; at most 8 per core, more are capped with a
+    /// warning).
     #[arg(long)]
     threads: Option<usize>,
-    /// No progress bar.
+    /// No progress bar, and no statement of the size before the run.
     #[arg(long)]
     quiet: bool,
     /// Run only chunks c with c mod N = K (0 ≤ K < N), for a job array: --shard K/N.
@@ -45,9 +54,14 @@ pub struct SweepCmd {
     /// Only these quantities (comma separated), e.g. w_w,r_theta_m; default: all.
     #[arg(long, value_delimiter = ',')]
     quantity: Vec<String>,
-    /// Replace a different sweep found in the directory.
+    /// Replace a different sweep found in the directory (or an edited manifest: the
+    /// chunks of this sweep are kept).
     #[arg(long)]
     force: bool,
+    /// Run a sweep of more than 1000000 cases (refused without it; at most 100000000 cases
+    /// in any case). The size is stated on standard error before the run.
+    #[arg(long)]
+    yes: bool,
 }
 
 #[derive(clap::Subcommand, Debug)]
@@ -86,7 +100,7 @@ impl SweepCmd {
                     )));
                 }
             }
-            errln!("merged {:?} into {}", s, out.display());
+            errln!("{s}");
             return Ok(());
         }
         if self.vary.is_empty() {
@@ -119,6 +133,12 @@ impl SweepCmd {
             .map(|v| Vary::parse(v))
             .collect::<Result<Vec<_>, _>>()?;
         let grid = self.freq.grid(m0.frequency)?;
+        stream::check_held_whole(
+            "a sweep case",
+            grid.points,
+            SWEEP_MAX_FREQUENCIES,
+            "use fewer frequencies (each case's rows are held until its chunk is written)",
+        )?;
         let plan = SweepPlan::new(
             which.name(),
             args.set.clone(),
@@ -145,9 +165,17 @@ impl SweepCmd {
                 }
             }
         }
+        plan.check_size(self.yes)?;
+        if !self.quiet {
+            errln!("sweep: {}", plan.describe_size());
+        }
+        let threads = sweep::thread_count(self.threads)?;
+        if let Some(w) = &threads.capped {
+            errln!("warning: {w}");
+        }
         let opts = RunOptions {
             shard,
-            threads: self.threads,
+            threads: Some(threads.threads),
             progress: !self.quiet,
             force: self.force,
         };
