@@ -655,6 +655,37 @@ pub fn parse_freq_grid(
     Ok(g)
 }
 
+/// Frequencies given as an explicit list `F1,F2,...` (Hz; issue 11), as the command line's
+/// `--freq 100,500,1650` and the Python `freq_hz="100,500,1650"` take them: each a finite
+/// number > 0, in the order given. `None` if `spec` is not a list (it contains a `:` — the
+/// `START:STOP:N` grid of [`parse_freq_grid`]). The error names the argument and the form.
+pub fn parse_freq_list(spec: &str) -> Option<Result<Vec<f64>, String>> {
+    if spec.contains(':') {
+        return None;
+    }
+    let bad = |why: String| {
+        format!(
+            "--freq {}: {why}; expected START:STOP:N (Hz) or a list F1,F2,... of frequencies > 0 Hz, e.g. --freq 100,500,1650",
+            clip(spec)
+        )
+    };
+    let mut out = Vec::new();
+    for t in spec.split(',') {
+        let t = t.trim();
+        let Ok(f) = t.parse::<f64>() else {
+            return Some(Err(bad(format!("`{}` is not a number", clip(t)))));
+        };
+        if !(f.is_finite() && f > 0.0) {
+            return Some(Err(bad(format!("{f} Hz is not a finite frequency > 0"))));
+        }
+        out.push(f);
+    }
+    if out.len() > 10_000_000 {
+        return Some(Err(bad("more than 10000000 frequencies".into())));
+    }
+    Some(Ok(out))
+}
+
 fn convert(param: &Param, value: &DeValue<'_>, origin: &Origin) -> Result<Value, DeckError> {
     let key = param.key;
     let allowed = param.kind.describe(param.unit);

@@ -422,6 +422,15 @@ impl Response {
             Response::Two(r) => r.w_total_w(),
         }
     }
+
+    /// The wheel's motion at the contact (v2 (m), v3 (m), β (rad)), rail axes
+    /// (`docs/model/wheel.md` §1); zero for the fixed wheel.
+    pub fn wheel_motion(&self) -> [Complex64; 3] {
+        match self {
+            Response::Single(r) => r.wheel_motion(),
+            Response::Two(r) => r.wheel_motion(),
+        }
+    }
 }
 
 impl Case {

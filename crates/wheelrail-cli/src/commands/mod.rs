@@ -37,9 +37,14 @@ pub fn load_deck(args: &DeckArgs) -> Result<Deck, CliError> {
 /// Frequency-grid arguments shared by the frequency-domain commands.
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct FreqArgs {
-    /// Frequency grid START:STOP:N in Hz (default: the deck's `[frequency]` table).
+    /// Frequency grid START:STOP:N in Hz, or an explicit list F1,F2,... (e.g. 100,500,1650)
+    /// (default: the deck's `[frequency]` table).
     // hyphen values accepted, so that `--freq -10:2500:10` reaches the range check
-    #[arg(long, value_name = "START:STOP:N", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "START:STOP:N|F1,F2,...",
+        allow_hyphen_values = true
+    )]
     pub freq: Option<String>,
     /// Linear spacing instead of logarithmic.
     #[arg(long)]
@@ -47,6 +52,24 @@ pub struct FreqArgs {
 }
 
 impl FreqArgs {
+    /// The frequencies (Hz): an explicit `--freq F1,F2,...` list as given, else the grid of
+    /// [`FreqArgs::grid`].
+    pub fn frequencies(&self, deck_grid: FrequencyGrid) -> Result<Vec<f64>, CliError> {
+        if let Some(list) = self
+            .freq
+            .as_deref()
+            .and_then(wheelrail_io::deck::parse_freq_list)
+        {
+            if self.freq_linear {
+                return Err(CliError::Usage(
+                    "--freq-linear applies to a START:STOP:N grid or the deck's, not to a list of frequencies".into(),
+                ));
+            }
+            return list.map_err(CliError::Usage);
+        }
+        Ok(self.grid(deck_grid)?.frequencies_hz())
+    }
+
     /// The grid: the deck's, overridden by `--freq` and `--freq-linear`.
     pub fn grid(&self, deck_grid: FrequencyGrid) -> Result<FrequencyGrid, CliError> {
         let mut g = deck_grid;

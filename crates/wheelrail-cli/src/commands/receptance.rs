@@ -26,10 +26,9 @@ impl ReceptanceCmd {
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
         let deck = super::load_deck(args)?;
         let model = deck.validate()?;
-        let grid = self.freq.grid(model.frequency)?;
-        let freqs = grid.frequencies_hz();
+        let freqs = self.freq.frequencies(model.frequency)?;
         let track = Track::new(&model)?;
-        let rs = track.sweep(&freqs)?;
+        let rs = wheelrail_io::outputs::receptance::layout_receptances(&model, &track, &freqs)?;
         let pick = |f: fn(&RailReceptance) -> wheelrail::Complex64| -> Vec<wheelrail::Complex64> {
             rs.iter().map(f).collect()
         };
@@ -67,7 +66,9 @@ impl ReceptanceCmd {
         }
         let cut_lat = track.lateral_cut_on_frequencies_hz();
         if self.json {
-            let v = wheelrail_io::outputs::receptance::receptance_json_of(&track, &freqs, &rs);
+            let v = wheelrail_io::outputs::receptance::receptance_json_layout(
+                &model, &track, &freqs, &rs,
+            )?;
             outln!("{}", wheelrail_io::outputs::json_string(&v)?)?;
         } else if self.csv.is_none() {
             outln!(
@@ -78,6 +79,17 @@ impl ReceptanceCmd {
                     .map(|f| format!("{f:.1}"))
                     .collect::<Vec<_>>()
                     .join(", ")
+            )?;
+            let pp = wheelrail::track::layout::pinned_pinned_hz(&model)?;
+            let lay = wheelrail_io::outputs::layout_json(&model);
+            outln!(
+                "# layout {} (spacing {} m, position {} m, moving load {}); pinned-pinned at the spacing: vertical {:.1} Hz, lateral {:.1} Hz",
+                lay["support"].as_str().unwrap_or(""),
+                model.layout.spacing_m,
+                model.layout.position_m,
+                model.layout.moving_load,
+                pp.vertical_hz,
+                pp.lateral_hz
             )?;
             outln!(
                 "{:>12} {:>14} {:>14} {:>16} {:>16}",

@@ -32,8 +32,7 @@ impl ResponseCmd {
         let which = ContactModel::from_name(&self.model)
             .ok_or_else(|| CliError::Usage(format!("unknown model `{}`", self.model)))?;
         let model = deck.validate_for(&[which])?;
-        let grid = self.freq.grid(model.frequency)?;
-        let freqs = grid.frequencies_hz();
+        let freqs = self.freq.frequencies(model.frequency)?;
         let set = compute(&model, which, &freqs)?;
         let comb = set.combined();
         if let Some(path) = &self.csv {

@@ -118,6 +118,16 @@ impl SweepCmd {
             .iter()
             .map(|v| Vary::parse(v))
             .collect::<Result<Vec<_>, _>>()?;
+        if self
+            .freq
+            .freq
+            .as_deref()
+            .is_some_and(|f| wheelrail_io::deck::parse_freq_list(f).is_some())
+        {
+            return Err(CliError::Usage(
+                "sweep --freq takes a grid START:STOP:N (Hz): the sweep's frequency axis is a grid in its manifest; a list F1,F2,... is accepted by receptance, response and wear-modes".into(),
+            ));
+        }
         let grid = self.freq.grid(m0.frequency)?;
         let plan = SweepPlan::new(
             which.name(),

@@ -22,7 +22,7 @@ impl WearModesCmd {
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
         let deck = super::load_deck(args)?;
         let model = deck.validate_two_point()?;
-        let freqs = self.freq.grid(model.frequency)?.frequencies_hz();
+        let freqs = self.freq.frequencies(model.frequency)?;
         if self.json {
             let v = wheelrail_io::outputs::wear_modes_json(&model, &freqs)?;
             outln!("{}", wheelrail_io::outputs::json_string(&v)?)?;

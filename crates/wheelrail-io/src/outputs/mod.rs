@@ -4,6 +4,7 @@
 
 pub mod contact;
 pub mod creep;
+pub mod positions;
 pub mod quantity;
 pub mod receptance;
 pub mod response;
@@ -12,8 +13,9 @@ pub mod wear;
 
 pub use contact::ContactSummary;
 pub use creep::{creep_json, law_json};
+pub use positions::{compute_positions, positions_csv, positions_json, PositionSet};
 pub use receptance::receptance_json;
-pub use response::{compute, response_json, sweep_rows, ResponseSet, Series};
+pub use response::{compute, layout_json, response_json, sweep_rows, ResponseSet, Series};
 pub use stability::{analyse, stability_json, stability_rows, sweep_cases, StabilityRow};
 pub use wear::{wear_modes, wear_modes_json, WearMatrix};
 

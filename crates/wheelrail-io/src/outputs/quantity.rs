@@ -200,6 +200,54 @@ pub const TWO_POINT: &[Quantity<T>] = &[
     ),
 ];
 
+/// The wheel's motion at the contact, reported when the deck's wheel is not fixed
+/// (`docs/model/wheel.md` §1: rail axes), for both contact models.
+pub const WHEEL: &[Quantity<wheelrail::case::Response>] = &[
+    q(
+        "wheel_v2_m",
+        "m",
+        "lateral displacement of the wheel at the contact (rail axes)",
+        |r: &wheelrail::case::Response| r.wheel_motion()[0],
+    ),
+    q(
+        "wheel_v3_m",
+        "m",
+        "vertical displacement of the wheel at the contact, + down (rail axes)",
+        |r: &wheelrail::case::Response| r.wheel_motion()[1],
+    ),
+    q(
+        "wheel_beta_rad",
+        "rad",
+        "roll of the wheel about +x through the contact",
+        |r: &wheelrail::case::Response| r.wheel_motion()[2],
+    ),
+];
+
+/// Names and units of the quantities of `which` and, when `wheel` (a rigid or modal
+/// wheel), of [`WHEEL`].
+pub fn units_with_wheel(
+    which: wheelrail::case::ContactModel,
+    wheel: bool,
+) -> Vec<(&'static str, &'static str)> {
+    let mut u = units(which);
+    if wheel {
+        u.extend(WHEEL.iter().map(|q| (q.name, q.unit)));
+    }
+    u
+}
+
+/// [`values`] and, when `wheel`, the [`WHEEL`] quantities.
+pub fn values_with_wheel(
+    r: &wheelrail::case::Response,
+    wheel: bool,
+) -> Vec<(&'static str, Complex64)> {
+    let mut v = values(r);
+    if wheel {
+        v.extend(WHEEL.iter().map(|q| (q.name, (q.get)(r))));
+    }
+    v
+}
+
 /// Names and units of the quantities of `which` (the `units` object of `response --json`).
 pub fn units(which: wheelrail::case::ContactModel) -> Vec<(&'static str, &'static str)> {
     if which.is_single_point() {
@@ -215,6 +263,7 @@ pub fn unit_of(name: &str) -> Option<&'static str> {
         .iter()
         .map(|q| (q.name, q.unit))
         .chain(TWO_POINT.iter().map(|q| (q.name, q.unit)))
+        .chain(WHEEL.iter().map(|q| (q.name, q.unit)))
         .find(|(n, _)| *n == name)
         .map(|(_, u)| u)
 }

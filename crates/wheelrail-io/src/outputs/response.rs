@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use serde_json::json;
 use wheelrail::case::{Case, ContactModel, Response};
-use wheelrail::track::receptance::Track;
+use wheelrail::track::layout::RailTrack;
 use wheelrail::wear::Verdict;
 use wheelrail::{Complex64, Model, Result};
 
@@ -28,6 +28,8 @@ pub struct ResponseSet {
     pub rotation: Series,
     /// Steady state (JSON object).
     pub steady: serde_json::Value,
+    /// Whether the wheel is rigid or modal (then the wheel's motion is among the series).
+    pub wheel: bool,
 }
 
 impl ResponseSet {
@@ -68,8 +70,8 @@ impl ResponseSet {
     }
 }
 
-fn push_all(s: &mut Series, r: &Response) {
-    for (k, v) in quantity::values(r) {
+fn push_all(s: &mut Series, r: &Response, wheel: bool) {
+    for (k, v) in quantity::values_with_wheel(r, wheel) {
         s.entry(k).or_default().push(v);
     }
 }
@@ -114,15 +116,18 @@ fn steady_json(case: &Case) -> serde_json::Value {
     }
 }
 
-/// The forced response of `model` with contact model `which` on `freqs` (Hz).
+/// The forced response of `model` with contact model `which` on `freqs` (Hz), with the rail
+/// of the deck's layout ([`RailTrack`]: the continuous track — today's —, discrete supports
+/// at `support.position_m`, or the moving load) and the deck's wheel.
 pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<ResponseSet> {
-    let track = Track::new(model)?;
+    let rail = RailTrack::new(model)?;
     let case = Case::new(model, which)?;
+    let wheel = !model.wheel_model.is_fixed();
     let mut d = Series::new();
     let mut r = Series::new();
-    for [rd, rr] in case.sweep(&track, freqs)? {
-        push_all(&mut d, &rd);
-        push_all(&mut r, &rr);
+    for [rd, rr] in case.sweep_rail(&rail, freqs)? {
+        push_all(&mut d, &rd, wheel);
+        push_all(&mut r, &rr, wheel);
     }
     Ok(ResponseSet {
         which,
@@ -130,6 +135,23 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
         displacement: d,
         rotation: r,
         steady: steady_json(&case),
+        wheel,
+    })
+}
+
+/// The deck's layout and wheel, as the `layout` object of the outputs
+/// (`docs/model/discrete_support.md` §1, `wheel.md`).
+pub fn layout_json(model: &Model) -> serde_json::Value {
+    let lay = &model.layout;
+    json!({
+        "support": match lay.support {
+            wheelrail::params::SupportLayout::Continuous => "continuous",
+            wheelrail::params::SupportLayout::Discrete => "discrete",
+        },
+        "spacing_m": lay.spacing_m,
+        "position_m": lay.position_m,
+        "moving_load": lay.moving_load,
+        "wheel_model": model.wheel_model.name(),
     })
 }
 
@@ -170,10 +192,11 @@ fn verdicts(w: &[Complex64]) -> Vec<&'static str> {
 /// verdicts and the unit of every quantity (from [`quantity`]).
 pub fn response_json(deck: &Deck, model: &Model, set: &ResponseSet) -> serde_json::Value {
     let comb = set.combined();
-    let units: serde_json::Map<String, serde_json::Value> = quantity::units(set.which)
-        .into_iter()
-        .map(|(n, u)| (n.to_string(), json!(u)))
-        .collect();
+    let units: serde_json::Map<String, serde_json::Value> =
+        quantity::units_with_wheel(set.which, set.wheel)
+            .into_iter()
+            .map(|(n, u)| (n.to_string(), json!(u)))
+            .collect();
     let w = |s: &Series| verdicts(s.get("w_w").map_or(&[][..], |v| &v[..]));
     json!({
         "model": set.which.name(),
@@ -189,5 +212,6 @@ pub fn response_json(deck: &Deck, model: &Model, set: &ResponseSet) -> serde_jso
         "verdict": w(&comb),
         "verdict_displacement": w(&set.displacement),
         "verdict_rotation": w(&set.rotation),
+        "layout": layout_json(model),
     })
 }

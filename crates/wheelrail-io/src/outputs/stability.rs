@@ -61,6 +61,32 @@ pub fn sweep_cases() -> Vec<Vec<String>> {
     v
 }
 
+/// The count handles the fixed wheel and the stationary load (`docs/model/stability.md` §5):
+/// a rigid or modal wheel or the moving load is bad input for it (exit 2), naming the key.
+fn refuse_for_stability(deck: &Deck, m: &Model) -> Result<()> {
+    let refuse = |key: &'static str, why: &str| -> Result<()> {
+        Err(crate::DeckError {
+            message: format!(
+                "`{key}` = {} is not supported by `stability`: {why}",
+                deck.value(key).map(|v| v.to_string()).unwrap_or_default()
+            ),
+            origin: deck.origin(key),
+            help: Some("docs/model/stability.md §5".into()),
+        }
+        .into())
+    };
+    if !m.wheel_model.is_fixed() {
+        return refuse(
+            "wheel.model",
+            "allowed: \"fixed\" (a free wheelset puts a root of det A at s = 0 on the contour)",
+        );
+    }
+    if m.layout.moving_load {
+        return refuse("support.moving_load", "allowed: false (the causal substitution of the loss factors is defined at the load's frequency only)");
+    }
+    Ok(())
+}
+
 /// One stability case: the overrides applied to the deck, the model, its report.
 pub type StabilityRow = (Vec<String>, ContactModel, StabilityReport);
 
@@ -79,6 +105,7 @@ pub fn stability_rows(
             d.apply_set(s)?;
         }
         let m = d.validate()?;
+        refuse_for_stability(&d, &m)?;
         for which in models {
             rows.push((sets.clone(), *which, analyse(&m, *which, f_max_hz)?));
         }

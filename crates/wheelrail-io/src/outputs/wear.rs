@@ -2,7 +2,7 @@
 
 use serde_json::json;
 use wheelrail::case::TwoPointCase;
-use wheelrail::track::receptance::Track;
+use wheelrail::track::layout::RailTrack;
 use wheelrail::wear::{track_modes, WearModes};
 use wheelrail::{Complex64, Model, Result};
 
@@ -11,9 +11,10 @@ use super::clist;
 /// A 2×2 wear matrix P_ij (W/m).
 pub type WearMatrix = [[Complex64; 2]; 2];
 
-/// Wear matrices and tracked modes over `freqs`.
+/// Wear matrices and tracked modes over `freqs`, with the rail of the deck's layout and the
+/// deck's wheel.
 pub fn wear_modes(model: &Model, freqs: &[f64]) -> Result<(Vec<WearMatrix>, Vec<WearModes>)> {
-    let track = Track::new(model)?;
+    let track = RailTrack::new(model)?;
     let case = TwoPointCase::new(model)?;
     let mut ps = Vec::with_capacity(freqs.len());
     let mut ms = Vec::with_capacity(freqs.len());
