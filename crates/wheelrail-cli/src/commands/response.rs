@@ -23,6 +23,11 @@ pub struct ResponseCmd {
     /// Write a tidy CSV (frequency, input, quantity, re, im, magnitude, phase), atomically.
     #[arg(long, value_name = "FILE")]
     csv: Option<std::path::PathBuf>,
+    /// Positions of the wheel in the bay (discrete supports), START:STOP:N (m, both ends
+    /// included) or x1,x2,...: the combined response at each position and the bay average of
+    /// Re W' (quasi-static passage, docs/model/discrete_support.md §10).
+    #[arg(long, value_name = "START:STOP:N|X1,X2,...")]
+    positions: Option<String>,
 }
 
 impl ResponseCmd {
@@ -33,6 +38,9 @@ impl ResponseCmd {
             .ok_or_else(|| CliError::Usage(format!("unknown model `{}`", self.model)))?;
         let model = deck.validate_for(&[which])?;
         let freqs = self.freq.frequencies(model.frequency)?;
+        if let Some(spec) = &self.positions {
+            return self.run_positions(&deck, &model, which, &freqs, spec);
+        }
         let set = compute(&model, which, &freqs)?;
         let comb = set.combined();
         if let Some(path) = &self.csv {
@@ -61,6 +69,48 @@ impl ResponseCmd {
                     out!(" {:>12.4e}", comb[k][i].norm())?;
                 }
                 outln!(" {:>11}", Verdict::of(comb["w_w"][i]).name())?;
+            }
+        }
+        Ok(())
+    }
+
+    /// `--positions`: the response at each position in the bay and the bay average of Re W′.
+    fn run_positions(
+        &self,
+        deck: &wheelrail_io::Deck,
+        model: &wheelrail::Model,
+        which: ContactModel,
+        freqs: &[f64],
+        spec: &str,
+    ) -> Result<(), CliError> {
+        use wheelrail_io::outputs::positions as pos;
+        let xs = pos::parse_positions(spec, model.layout.spacing_m).map_err(CliError::Usage)?;
+        let set = pos::compute_positions(model, which, freqs, &xs)?;
+        if let Some(path) = &self.csv {
+            write_atomic(path, pos::positions_csv(&set).as_bytes())
+                .map_err(CliError::file("write", path))?;
+        }
+        if self.json {
+            let v = pos::positions_json(deck, model, &set);
+            outln!("{}", wheelrail_io::outputs::json_string(&v)?)?;
+        } else if self.csv.is_none() {
+            outln!(
+                "# {} model; |W'| (W) of the combined response at each position in the bay (m); bay average of Re W'",
+                which.name()
+            )?;
+            outln!("# {}", pos::QUASI_STATIC)?;
+            out!("{:>10}", "freq_hz")?;
+            for x in &set.positions_m {
+                out!(" {:>11}", format!("x={x:.4}"))?;
+            }
+            outln!(" {:>13} {:>7}", "bay_re_w_w", "verdict")?;
+            for (n, f) in set.freqs.iter().enumerate() {
+                out!("{f:>10.1}")?;
+                for s in &set.responses {
+                    out!(" {:>11.3e}", s["w_w"][n].norm())?;
+                }
+                let w = set.bay_average_re_w_w[n];
+                outln!(" {:>13.4e} {:>7}", w, pos::bay_verdict(w))?;
             }
         }
         Ok(())
