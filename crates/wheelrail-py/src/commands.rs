@@ -116,13 +116,14 @@ pub(crate) fn creep<'py>(
 
 /// Forced response to the railhead ripple (`wheelrail response --json`).
 #[pyfunction]
-#[pyo3(signature = (model="high-spin", freq_hz=None, *, freq_linear=false, deck=None, preset=None, set=None))]
+#[pyo3(signature = (model="high-spin", freq_hz=None, *, freq_linear=false, positions=None, deck=None, preset=None, set=None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn response<'py>(
     py: Python<'py>,
     model: &str,
     freq_hz: Option<&Bound<'py, PyAny>>,
     freq_linear: bool,
+    positions: Option<String>,
     deck: Option<&Bound<'py, PyAny>>,
     preset: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyAny>>,
@@ -134,6 +135,13 @@ pub(crate) fn response<'py>(
         let d = input.load()?;
         let m = d.validate_for(&[which])?;
         let freqs = freq.frequencies(freq_linear, m.frequency)?;
+        if let Some(spec) = &positions {
+            // `wheelrail response --positions` (docs/model/discrete_support.md §10)
+            use outputs::positions as pos;
+            let xs = pos::parse_positions(spec, m.layout.spacing_m).map_err(Failure::usage)?;
+            let set = pos::compute_positions(&m, which, &freqs, &xs)?;
+            return Ok(pos::positions_json(&d, &m, &set));
+        }
         let set = outputs::compute(&m, which, &freqs)?;
         Ok(outputs::response_json(&d, &m, &set))
     })

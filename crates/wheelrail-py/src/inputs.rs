@@ -263,8 +263,8 @@ pub enum FreqInput {
 }
 
 impl FreqInput {
-    /// Read `freq_hz`: `None`, a `"START:STOP:N"` string, a number or a 1-D array of
-    /// frequencies (Hz).
+    /// Read `freq_hz`: `None`, a `"START:STOP:N"` string, a `"F1,F2,..."` list, a number or
+    /// a 1-D array of frequencies (Hz).
     pub fn extract(f: Option<&Bound<'_, PyAny>>) -> PyResult<FreqInput> {
         let Some(f) = f else {
             return Ok(FreqInput::Deck);
@@ -273,7 +273,12 @@ impl FreqInput {
             return Ok(FreqInput::Deck);
         }
         if let Ok(s) = f.cast::<PyString>() {
-            return Ok(FreqInput::Grid(s.to_str()?.to_string()));
+            let s = s.to_str()?;
+            // "F1,F2,..." is a list of frequencies, as the command line's `--freq 100,500,1650`
+            if let Some(list) = wheelrail_io::deck::parse_freq_list(s) {
+                return list.map(FreqInput::Values).map_err(usage);
+            }
+            return Ok(FreqInput::Grid(s.to_string()));
         }
         if let Ok(a) = f.extract::<PyReadonlyArray1<'_, f64>>() {
             if let Ok(s) = a.as_slice() {

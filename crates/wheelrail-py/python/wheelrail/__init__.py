@@ -198,8 +198,8 @@ def receptance(
     Parameters
     ----------
     freq_hz
-        Frequencies (Hz): ``None`` for the deck's grid, ``"START:STOP:N"``, a number or
-        an array.
+        Frequencies (Hz): ``None`` for the deck's grid, ``"START:STOP:N"``, a list
+        ``"F1,F2,..."``, a number or an array.
     freq_linear
         Linear instead of log spacing of the deck's or the ``"START:STOP:N"`` grid.
 
@@ -256,6 +256,7 @@ def response(
     freq_hz: FreqLike = None,
     *,
     freq_linear: bool = False,
+    positions: Optional[str] = None,
     deck: DeckLike = None,
     preset: Optional[str] = None,
     set: SetLike = None,
@@ -268,10 +269,18 @@ def response(
     model
         ``"low-spin"``, ``"high-spin"`` or ``"two-point"``.
     freq_hz
-        Frequencies (Hz): ``None`` for the deck's grid, ``"START:STOP:N"``, a number or
-        an array, e.g. ``np.geomspace(20, 2500, 400)``.
+        Frequencies (Hz): ``None`` for the deck's grid, ``"START:STOP:N"``, a list
+        ``"F1,F2,..."``, a number or an array, e.g. ``np.geomspace(20, 2500, 400)``.
     freq_linear
         Linear spacing of the deck's or the ``"START:STOP:N"`` grid.
+    positions
+        With the discrete layout (``support.layout = "discrete"``), positions of the wheel
+        in the bay (m): ``"START:STOP:N"`` (both ends included) or ``"x1,x2,..."``
+        (``wheelrail response --positions``). Then the result is ``layout``,
+        ``frequency_hz``, ``positions_m``, ``assumption`` (quasi-static passage), ``at``
+        (per position: ``position_m``, ``response`` as below, ``verdict``),
+        ``bay_average`` (``re_w_w``: the bay average of Re W' (W) per frequency,
+        ``verdict``, ``rule``) and ``units``.
 
     Returns
     -------
@@ -300,6 +309,7 @@ def response(
             model,
             freq_hz,
             freq_linear=freq_linear,
+            positions=positions,
             deck=_deck_arg(deck),
             preset=preset,
             set=set,

@@ -106,6 +106,7 @@ def response(
     freq_hz: _Freq = None,
     *,
     freq_linear: bool = False,
+    positions: Optional[str] = None,
     deck: _Deck = None,
     preset: Optional[str] = None,
     set: _Set = None,
