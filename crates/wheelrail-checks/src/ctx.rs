@@ -114,7 +114,7 @@ impl Default for Ctx {
     }
 }
 
-fn log_grid(f0: f64, f1: f64, n: usize) -> Vec<f64> {
+pub(crate) fn log_grid(f0: f64, f1: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| (f0.ln() + (f1.ln() - f0.ln()) * i as f64 / (n - 1) as f64).exp())
         .collect()

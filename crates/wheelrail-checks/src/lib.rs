@@ -29,6 +29,7 @@ mod ctx;
 mod fmt;
 mod group_contact;
 mod group_internal;
+mod group_issue11;
 mod group_track;
 mod group_two_point;
 mod group_wear;
@@ -96,6 +97,24 @@ pub fn claims() -> impl Iterator<Item = &'static Claim> {
         .chain(group_two_point::CLAIMS)
         .chain(group_internal::CLAIMS)
         .chain(group_track::CLAIMS)
+}
+
+/// The records of the extensions beyond Part 2's model, evaluated beside Part 2's claims and
+/// listed after them in the report (issue 11: M23 — C23 with the moving load; S1, S2 — the
+/// growth band on discrete supports against the spacing and the speed). They are not among
+/// [`claims`], whose list is Part 2's (C1–C45, T1–T22), unchanged.
+pub fn extension_claims() -> impl Iterator<Item = &'static Claim> {
+    group_issue11::CLAIMS.iter()
+}
+
+/// Evaluate the [`extension_claims`], in order, with `ctx` (its caches are reused).
+pub fn evaluate_extensions(ctx: &Ctx) -> Vec<Check> {
+    let mut out = Vec::new();
+    for c in extension_claims() {
+        let chk = claim::check_of(c, ctx, &out);
+        out.push(chk);
+    }
+    out
 }
 
 /// The record of claim `id`.

@@ -20,7 +20,7 @@ use crate::coupling::two_point::{self, Point, TwoPointLoop};
 use crate::geometry::hertz::Hertz;
 use crate::geometry::{ConformalGeometry, ProfilePoint, SteadyGeometry};
 use crate::params::{CouplingForm, Model};
-use crate::track::layout::RailTrack;
+use crate::track::layout::{bay_average, RailTrack};
 use crate::track::receptance::{RailReceptance, Track};
 use crate::wear::{wear_modes, WearModes};
 use crate::wheel::{Rolling, WheelMatrix, WheelModel};
@@ -485,5 +485,28 @@ impl Case {
             .iter()
             .map(|r| self.solve_deck(r))
             .collect()
+    }
+
+    /// The bay average of Re W′ (W) of the combined response (Δ and ψ together) at each of
+    /// `freqs_hz`, over the wheel at `positions_m` (m, increasing, in the bay) on the discrete
+    /// `rail` (`discrete_support.md` §10: quasi-static passage, [`bay_average`]).
+    ///
+    /// Errors: those of [`RailTrack::sweep_positions`], [`Case::solve_deck`] and
+    /// [`bay_average`].
+    pub fn bay_average_re_w_w(
+        &self,
+        rail: &RailTrack,
+        freqs_hz: &[f64],
+        positions_m: &[f64],
+    ) -> Result<Vec<f64>> {
+        let recs = rail.sweep_positions(freqs_hz, positions_m)?;
+        let mut re = vec![vec![0.0; positions_m.len()]; freqs_hz.len()];
+        for (i, at) in recs.iter().enumerate() {
+            for (n, r) in at.iter().enumerate() {
+                let [d, p] = self.solve_deck(r)?;
+                re[n][i] = (d.w_w() + p.w_w()).re;
+            }
+        }
+        re.iter().map(|v| bay_average(positions_m, v)).collect()
     }
 }

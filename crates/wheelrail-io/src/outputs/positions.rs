@@ -35,24 +35,8 @@ pub struct PositionSet {
     pub wheel: bool,
 }
 
-/// The average of `values` over `positions_m` by the trapezoid rule divided by the range
-/// (`docs/model/discrete_support.md` §10): for the closed bay 0:L:N the periodic trapezoid
-/// rule. One position gives its value; positions must be increasing.
-pub fn bay_average(positions_m: &[f64], values: &[f64]) -> f64 {
-    match positions_m.len() {
-        0 => f64::NAN,
-        1 => values[0],
-        _ => {
-            let span = positions_m[positions_m.len() - 1] - positions_m[0];
-            let integral: f64 = positions_m
-                .windows(2)
-                .zip(values.windows(2))
-                .map(|(x, v)| 0.5 * (v[0] + v[1]) * (x[1] - x[0]))
-                .sum();
-            integral / span
-        }
-    }
-}
+/// The bay average (`docs/model/discrete_support.md` §10): the one rule, in the core crate.
+pub use wheelrail::track::layout::bay_average;
 
 /// Positions from `START:STOP:N` (evenly spaced, both ends included, m) or a list
 /// `x1,x2,...` (m, increasing), each within the bay [0, `spacing_m`]. The error names
@@ -154,7 +138,7 @@ pub fn compute_positions(
             let re: Vec<f64> = responses.iter().map(|s| s["w_w"][n].re).collect();
             bay_average(positions_m, &re)
         })
-        .collect();
+        .collect::<wheelrail::Result<Vec<f64>>>()?;
     Ok(PositionSet {
         which,
         freqs: freqs.to_vec(),

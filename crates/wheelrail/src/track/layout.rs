@@ -141,3 +141,37 @@ pub fn pinned_pinned_hz(model: &Model) -> Result<PinnedPinned> {
     }
     DiscreteTrack::new(&m, model.layout.spacing_m)?.pinned_pinned_hz()
 }
+
+/// The bay average of `values` (one per position) over `positions_m` (m, increasing): the
+/// trapezoid rule divided by the range of the positions (`discrete_support.md` §10), which for
+/// the closed bay 0:L:N is the periodic trapezoid rule. One position gives its own value.
+///
+/// Errors: [`Error::InvalidParameter`] naming `positions_m` when there are none, when the
+/// lengths differ, or when the positions do not increase.
+pub fn bay_average(positions_m: &[f64], values: &[f64]) -> Result<f64> {
+    let bad = |value: f64, allowed: &str| Error::InvalidParameter {
+        name: "positions_m",
+        value,
+        allowed: allowed.into(),
+    };
+    if positions_m.is_empty() || positions_m.len() != values.len() {
+        return Err(bad(
+            positions_m.len() as f64,
+            "at least one position, one value per position",
+        ));
+    }
+    if positions_m.len() == 1 {
+        return Ok(values[0]);
+    }
+    if let Some(w) = positions_m.windows(2).find(|w| !(w[1] > w[0])) {
+        return Err(bad(w[1], "increasing positions (m)"));
+    }
+    // discrete_support.md §10: (1/(x_N − x_1)) Σ ½ [v_i + v_{i+1}] (x_{i+1} − x_i)
+    let span = positions_m[positions_m.len() - 1] - positions_m[0];
+    let integral: f64 = positions_m
+        .windows(2)
+        .zip(values.windows(2))
+        .map(|(x, v)| 0.5 * (v[0] + v[1]) * (x[1] - x[0]))
+        .sum();
+    Ok(integral / span)
+}

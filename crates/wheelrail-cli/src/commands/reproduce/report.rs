@@ -26,10 +26,13 @@ pub struct ClaimRow {
     pub preset: String,
 }
 
-/// The acceptance checks, evaluated now from the claim records of `wheelrail-checks`.
+/// The acceptance checks, evaluated now from the claim records of `wheelrail-checks`: Part
+/// 2's (C1–C45, T1–T22), then the records of the extensions (M23, S1, S2; issue 11).
 pub fn checks() -> Vec<ClaimRow> {
-    wheelrail_checks::evaluate_all()
-        .into_iter()
+    let ctx = wheelrail_checks::Ctx::new();
+    let mut all = wheelrail_checks::evaluate_with(&ctx);
+    all.extend(wheelrail_checks::evaluate_extensions(&ctx));
+    all.into_iter()
         .map(|c| ClaimRow {
             pass: c.status == wheelrail_checks::Status::Pass,
             id: c.id,
@@ -152,7 +155,7 @@ pub fn html(
                 pass,
                 rows.len() - pass
             ));
-            h.push_str("<p>Checks C1–C45 are those of <code>docs/model/reconstruction/contact.md</code> §7, T1–T22 those of <code>track.md</code> §7, each with its stated tolerance (generated from the claim's criteria: Part 2's value and the tolerance, marked (chosen) where the specification gives none, then how the numbers are measured). A known deviation is not hidden: its diagnosis is in <code>docs/model/deviations.md</code>. Claims that depend on the (unstated) signs of the steady creepages are evaluated for all four combinations.</p>\n");
+            h.push_str("<p>Checks C1–C45 are those of <code>docs/model/reconstruction/contact.md</code> §7, T1–T22 those of <code>track.md</code> §7; M23, S1 and S2, after them, evaluate Part 2's speed claim with the moving-load receptance and Part 2 §4's argument on discrete supports (<code>docs/model/moving_load.md</code>, <code>discrete_support.md</code> §10), each with its stated tolerance (generated from the claim's criteria: Part 2's value and the tolerance, marked (chosen) where the specification gives none, then how the numbers are measured). A known deviation is not hidden: its diagnosis is in <code>docs/model/deviations.md</code>. Claims that depend on the (unstated) signs of the steady creepages are evaluated for all four combinations.</p>\n");
             h.push_str("<table><thead><tr><th>check</th><th>claim</th><th>Part 2</th><th>tolerance</th><th>wheelrail</th><th>status</th><th>reason</th><th>deck</th></tr></thead><tbody>\n");
             for r in rows {
                 h.push_str(&format!(
