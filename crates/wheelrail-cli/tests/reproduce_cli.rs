@@ -28,10 +28,29 @@ fn reproduce_writes_every_figure_and_the_report() {
         String::from_utf8_lossy(&out.stderr)
     );
     let names = [
-        "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7a", "fig7b", "fig7c", "fig8", "fig9",
-        "fig10", "signs",
+        "fig1",
+        "fig2",
+        "fig3",
+        "fig4",
+        "fig5",
+        "fig6",
+        "fig7a",
+        "fig7b",
+        "fig7c",
+        "fig8",
+        "fig9",
+        "fig10",
+        "signs",
+        "discrete_a",
+        "discrete_b",
+        "discrete_c",
+        "discrete_d",
     ];
     let html = std::fs::read_to_string(dir.join("index.html")).expect("report");
+    // issue 11: each discrete-support figure's caption carries its finding
+    assert_eq!(html.matches("Finding:").count(), 4, "one finding per discrete figure");
+    let c = std::fs::read_to_string(dir.join("discrete_c.csv")).expect("csv");
+    assert!(c.starts_with("frequency_hz,position_m,re_w_w\n") && c.contains(",bay_average,"));
     for sub in ["", "paper-1997/"] {
         for n in names {
             for ext in ["svg", "png", "csv"] {

@@ -26,13 +26,13 @@ pub struct FigureOut {
 }
 
 /// A curve: label, line style, complex values over frequency.
-struct Curve {
-    label: String,
-    style: LineStyle,
-    values: Vec<Complex64>,
+pub(super) struct Curve {
+    pub(super) label: String,
+    pub(super) style: LineStyle,
+    pub(super) values: Vec<Complex64>,
 }
 
-fn curve(label: &str, style: LineStyle, values: &[Complex64]) -> Curve {
+pub(super) fn curve(label: &str, style: LineStyle, values: &[Complex64]) -> Curve {
     Curve {
         label: label.to_string(),
         style,
@@ -45,7 +45,7 @@ fn freq_axis() -> Axis {
 }
 
 /// Amplitude (log y unless `linear`) and phase panels of a set of curves.
-fn amp_phase(
+pub(super) fn amp_phase(
     title: &str,
     y_label: &str,
     freqs: &[f64],
@@ -84,7 +84,7 @@ fn amp_phase(
 }
 
 /// Tidy CSV of curves: frequency_hz, series, re, im, magnitude, phase_deg.
-fn curves_csv(freqs: &[f64], groups: &[(&str, &[Curve])]) -> String {
+pub(super) fn curves_csv(freqs: &[f64], groups: &[(&str, &[Curve])]) -> String {
     let mut out = String::from("frequency_hz,panel,series,re,im,magnitude,phase_deg\n");
     for (panel, curves) in groups {
         for c in curves.iter() {
@@ -103,7 +103,12 @@ fn curves_csv(freqs: &[f64], groups: &[(&str, &[Curve])]) -> String {
     out
 }
 
-fn grid_figure(title: &str, panels: Vec<(Panel, Panel)>, width: u32, row_height: u32) -> Figure {
+pub(super) fn grid_figure(
+    title: &str,
+    panels: Vec<(Panel, Panel)>,
+    width: u32,
+    row_height: u32,
+) -> Figure {
     let rows = panels.len();
     let mut fig = Figure::new(title, (width, row_height * rows as u32)).with_grid(rows, 2);
     for (a, p) in panels {
@@ -171,7 +176,7 @@ fn single_point_figure(
 
 /// The deck with `--set`-style overrides applied, validated: figure variants go through the
 /// real deck, so a misspelt key is an error, never a silent no-op.
-fn variant(deck: &Deck, sets: &[String]) -> Result<Model, CliError> {
+pub(super) fn variant(deck: &Deck, sets: &[String]) -> Result<Model, CliError> {
     let mut d = deck.clone();
     for s in sets {
         d.apply_set(s)?;
@@ -180,7 +185,7 @@ fn variant(deck: &Deck, sets: &[String]) -> Result<Model, CliError> {
 }
 
 /// A number for a caption: up to 4 significant digits, trailing zeros dropped.
-fn num(x: f64) -> String {
+pub(super) fn num(x: f64) -> String {
     if x == 0.0 {
         return "0".into();
     }

@@ -2,6 +2,7 @@
 //! reference state and for the `paper-1997` preset, and the report `DIR/index.html`.
 
 mod figures;
+mod figures_discrete;
 mod report;
 
 use std::path::{Path, PathBuf};
@@ -68,7 +69,9 @@ fn write_figures(deck: &Deck, dir: &Path, cmd: &ReproduceCmd) -> Result<Vec<Figu
     let ks: Vec<f64> = (0..nk)
         .map(|i| 20.0 + 80.0 * i as f64 / (nk - 1) as f64)
         .collect();
-    let figs = figures::all(deck, &freqs, &sf, &ks)?;
+    let mut figs = figures::all(deck, &freqs, &sf, &ks)?;
+    // issue 11: discrete supports and the rigid wheelset, beside Part 2's figures
+    figs.extend(figures_discrete::all(deck, &freqs, &sf, &ks)?);
     std::fs::create_dir_all(dir).map_err(CliError::file("create directory", dir))?;
     figs.par_iter()
         .map(|f| -> Result<(), CliError> {
