@@ -499,14 +499,25 @@ impl Case {
         freqs_hz: &[f64],
         positions_m: &[f64],
     ) -> Result<Vec<f64>> {
+        use rayon::prelude::*;
         let recs = rail.sweep_positions(freqs_hz, positions_m)?;
-        let mut re = vec![vec![0.0; positions_m.len()]; freqs_hz.len()];
-        for (i, at) in recs.iter().enumerate() {
-            for (n, r) in at.iter().enumerate() {
-                let [d, p] = self.solve_deck(r)?;
-                re[n][i] = (d.w_w() + p.w_w()).re;
-            }
-        }
-        re.iter().map(|v| bay_average(positions_m, v)).collect()
+        // the positions are independent: in parallel (deterministic, one result per position)
+        let per_position: Vec<Vec<f64>> = recs
+            .par_iter()
+            .map(|at| {
+                at.iter()
+                    .map(|r| {
+                        let [d, p] = self.solve_deck(r)?;
+                        Ok((d.w_w() + p.w_w()).re)
+                    })
+                    .collect::<Result<Vec<f64>>>()
+            })
+            .collect::<Result<_>>()?;
+        (0..freqs_hz.len())
+            .map(|n| {
+                let v: Vec<f64> = per_position.iter().map(|w| w[n]).collect();
+                bay_average(positions_m, &v)
+            })
+            .collect()
     }
 }
