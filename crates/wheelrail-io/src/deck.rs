@@ -14,6 +14,7 @@ use wheelrail::Model;
 use crate::spec::{self, DeckState, Kind, Param, Value};
 
 mod messages;
+mod modes;
 pub use messages::{clip, ECHO_LIMIT_CHARS, LINE_LIMIT_CHARS};
 use messages::{
     found, is_table, line_window, num, num5, show, table_example, table_keys, unknown_key,
@@ -221,6 +222,20 @@ impl Deck {
                 format!("{prefix}.{}", k.get_ref())
             };
             match v.get_ref() {
+                // the array of tables [[wheel.mode]] (issue 11; deck/modes.rs)
+                DeValue::Array(items) if path == spec::MODE_TABLE => {
+                    self.apply_modes(items, origin_of(k.span()), origin_of)?;
+                }
+                DeValue::Table(_) if path == spec::MODE_TABLE => {
+                    return Err(DeckError {
+                        message: format!(
+                            "`{}` expects an array of tables (one [[wheel.mode]] per mode), found a table",
+                            spec::MODE_TABLE
+                        ),
+                        origin: origin_of(k.span()),
+                        help: Some("write each mode as [[wheel.mode]] (double brackets), see examples/decks/wheel-modes.toml".into()),
+                    });
+                }
                 // a table where a key's value belongs: `friction = {a = 1}`
                 DeValue::Table(_) if spec::find(&path).is_some() => {
                     return Err(wrong_shape(&path, v.get_ref(), origin_of(v.span())));
@@ -259,6 +274,21 @@ impl Deck {
         };
         let key = key.trim();
         let raw = raw.trim();
+        if key.starts_with("wheel.mode[") {
+            let parsed = DeValue::parse(raw).map_err(|e| DeckError {
+                message: format!(
+                    "--set {}: cannot read `{}`: {}",
+                    clip(key),
+                    clip(raw),
+                    e.message()
+                ),
+                origin: origin.clone(),
+                help: None,
+            })?;
+            if let Some(r) = self.apply_mode_set(key, parsed.get_ref(), origin.clone()) {
+                return r;
+            }
+        }
         if spec::find(key).is_none() {
             if is_table(key) {
                 return Err(DeckError {
@@ -373,7 +403,9 @@ impl Deck {
                 ),
             ));
         }
-        Ok(st.finish())
+        let model = st.finish();
+        self.validate_layout_and_wheel(&model)?;
+        Ok(model)
     }
 
     /// Warnings for values that are valid but look like a unit slip (issue 16): a speed
@@ -518,6 +550,9 @@ impl Deck {
                     p.kind.describe(p.unit)
                 ));
             }
+            if sec == "wheel" {
+                out.push_str(&self.modes_toml());
+            }
         }
         out
     }
@@ -529,6 +564,7 @@ impl Deck {
             let v = match (p.get)(&self.state) {
                 Value::Float(x) => serde_json::json!(x),
                 Value::Int(i) => serde_json::json!(i),
+                Value::Bool(b) => serde_json::json!(b),
                 Value::Str(s) => serde_json::json!(s),
             };
             let parts: Vec<&str> = p.key.split('.').collect();
@@ -550,6 +586,9 @@ impl Deck {
                     cur.insert(leaf.to_string(), v.clone());
                 }
             }
+        }
+        if let Some(serde_json::Value::Object(w)) = root.get_mut("wheel") {
+            w.insert("mode".into(), self.modes_json());
         }
         serde_json::Value::Object(root)
     }
@@ -640,6 +679,37 @@ pub fn parse_freq_grid(
     Ok(g)
 }
 
+/// Frequencies given as an explicit list `F1,F2,...` (Hz; issue 11), as the command line's
+/// `--freq 100,500,1650` and the Python `freq_hz="100,500,1650"` take them: each a finite
+/// number > 0, in the order given. `None` if `spec` is not a list (it contains a `:` — the
+/// `START:STOP:N` grid of [`parse_freq_grid`]). The error names the argument and the form.
+pub fn parse_freq_list(spec: &str) -> Option<Result<Vec<f64>, String>> {
+    if spec.contains(':') {
+        return None;
+    }
+    let bad = |why: String| {
+        format!(
+            "--freq {}: {why}; expected START:STOP:N (Hz) or a list F1,F2,... of frequencies > 0 Hz, e.g. --freq 100,500,1650",
+            clip(spec)
+        )
+    };
+    let mut out = Vec::new();
+    for t in spec.split(',') {
+        let t = t.trim();
+        let Ok(f) = t.parse::<f64>() else {
+            return Some(Err(bad(format!("`{}` is not a number", clip(t)))));
+        };
+        if !(f.is_finite() && f > 0.0) {
+            return Some(Err(bad(format!("{f} Hz is not a finite frequency > 0"))));
+        }
+        out.push(f);
+    }
+    if out.len() > 10_000_000 {
+        return Some(Err(bad("more than 10000000 frequencies".into())));
+    }
+    Some(Ok(out))
+}
+
 fn convert(param: &Param, value: &DeValue<'_>, origin: &Origin) -> Result<Value, DeckError> {
     let key = param.key;
     let allowed = param.kind.describe(param.unit);
@@ -702,6 +772,13 @@ fn convert(param: &Param, value: &DeValue<'_>, origin: &Origin) -> Result<Value,
             }
             Ok(Value::Int(i))
         }
+        Kind::Bool => match value {
+            DeValue::Boolean(b) => Ok(Value::Bool(*b)),
+            _ => Err(bad(format!(
+                "`{key}` expects {allowed}, found {}",
+                found(value, &shown)
+            ))),
+        },
         Kind::Choice(choices) => {
             let Some(s) = value.as_str() else {
                 return Err(bad(format!(

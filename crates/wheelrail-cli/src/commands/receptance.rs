@@ -1,6 +1,7 @@
 //! `wheelrail receptance`: rail receptances at the railhead reference point R.
 
 use wheelrail::track::receptance::{RailReceptance, Track};
+use wheelrail_io::outputs::receptance::layout_receptances;
 use wheelrail_io::outputs::stream::{self, BLOCK_FREQUENCIES, IN_MEMORY_MAX_FREQUENCIES};
 use wheelrail_io::write::{AtomicFile, Table};
 
@@ -56,8 +57,7 @@ impl ReceptanceCmd {
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
         let deck = super::load_deck(args)?;
         let model = deck.validate()?;
-        let grid = self.freq.grid(model.frequency)?;
-        let freqs = grid.frequencies_hz();
+        let freqs = self.freq.frequencies(model.frequency)?;
         if self.json {
             stream::check_held_whole(
                 "receptance --json",
@@ -82,12 +82,14 @@ impl ReceptanceCmd {
         };
         if self.json {
             // the JSON needs the whole grid (refused above its limit, above)
-            let rs = track.sweep(&freqs)?;
+            let rs = layout_receptances(&model, &track, &freqs)?;
             if let Some(mut f) = csv {
                 write_rows(&mut f, &rs)?;
                 f.commit()?;
             }
-            let v = wheelrail_io::outputs::receptance::receptance_json_of(&track, &freqs, &rs);
+            let v = wheelrail_io::outputs::receptance::receptance_json_layout(
+                &model, &track, &freqs, &rs,
+            )?;
             outln!("{}", wheelrail_io::outputs::json_string(&v)?)?;
             return Ok(());
         }
@@ -102,6 +104,17 @@ impl ReceptanceCmd {
                     .collect::<Vec<_>>()
                     .join(", ")
             )?;
+            let pp = wheelrail::track::layout::pinned_pinned_hz(&model)?;
+            let lay = wheelrail_io::outputs::layout_json(&model);
+            outln!(
+                "# layout {} (spacing {} m, position {} m, moving load {}); pinned-pinned at the spacing: vertical {:.1} Hz, lateral {:.1} Hz",
+                lay["support"].as_str().unwrap_or(""),
+                model.layout.spacing_m,
+                model.layout.position_m,
+                model.layout.moving_load,
+                pp.vertical_hz,
+                pp.lateral_hz
+            )?;
             outln!(
                 "{:>12} {:>14} {:>14} {:>16} {:>16}",
                 "freq_hz",
@@ -113,7 +126,7 @@ impl ReceptanceCmd {
         }
         // streamed: one block of frequencies at a time (wheelrail_io::outputs::stream)
         for part in freqs.chunks(BLOCK_FREQUENCIES) {
-            let rs = track.sweep(part)?;
+            let rs = layout_receptances(&model, &track, part)?;
             if let Some(f) = csv.as_mut() {
                 write_rows(f, &rs)?;
             }

@@ -26,7 +26,7 @@ impl WearModesCmd {
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
         let deck = super::load_deck(args)?;
         let model = deck.validate_two_point()?;
-        let freqs = self.freq.grid(model.frequency)?.frequencies_hz();
+        let freqs = self.freq.frequencies(model.frequency)?;
         // the modes are tracked over the whole grid, in memory
         stream::check_held_whole(
             "wear-modes",

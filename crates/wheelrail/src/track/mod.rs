@@ -2,6 +2,7 @@
 
 pub mod discrete;
 pub mod lateral_torsional;
+pub mod layout;
 pub mod moving;
 pub mod receptance;
 pub mod vertical;
