@@ -62,8 +62,8 @@ pub use kalker::{
 };
 pub use material::Material;
 pub use nonsteady::{
-    kalker_harmonic, kalker_harmonic_extrapolated, HarmonicCreepage, HarmonicKalker,
-    HarmonicSolution, MAX_PHASE_PER_CELL,
+    kalker_harmonic, kalker_harmonic_extrapolated, kalker_harmonic_many, HarmonicCreepage,
+    HarmonicKalker, HarmonicSolution, MAX_PHASE_PER_CELL, OFFSETS,
 };
 pub use normal::{Gap, NormalLoad, NormalOptions, NormalSolution};
 pub use solver::Solver;

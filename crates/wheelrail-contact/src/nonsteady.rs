@@ -42,6 +42,14 @@ pub struct HarmonicSolution {
     pub gmres_iterations: usize,
 }
 
+/// GMRES restart length of the harmonic solve: the marching preconditioner weakens as κ
+/// grows (≈ 35 products at κ = 0, ≈ 250 at κ = 3 on 20 cells per axis with this restart,
+/// ≈ 1500 with a restart of 60), so a long restart is kept (`exact_contact.md` §10).
+const HARMONIC_RESTART: usize = 200;
+
+/// Most GMRES iterations of one harmonic solve.
+const HARMONIC_MAX_ITERATIONS: usize = 4000;
+
 /// Largest k Δx (rad) accepted: at least ≈ 10 cells per wavelength 2π/k.
 pub const MAX_PHASE_PER_CELL: f64 = 0.6;
 
@@ -185,8 +193,8 @@ impl Solver {
                 &mut apply,
                 precond,
                 tolerance * bnorm,
-                60,
-                2000,
+                HARMONIC_RESTART,
+                HARMONIC_MAX_ITERATIONS,
             )
         } else {
             crate::gmres::GmresOutcome {
@@ -237,7 +245,8 @@ impl Solver {
 
 /// Frequency-dependent Kalker coefficients C(κ) (complex), κ = ωa/V, for harmonic creepage
 /// (`exact_contact.md` §10): F′x = −G c² C11(κ) ξ′x, F′y = −G c² C22(κ) ξ′y − G c³ C23(κ) φ′,
-/// M′z = −G c⁴ C33(κ) φ′ (the spin → force coupling), with the staircase area correction of §6.
+/// M′z = +G c³ C23′(κ) ξ′y − G c⁴ C33(κ) φ′, with the staircase area correction of §6. C23 is
+/// measured from F′y(φ′) and C23′ from M′z(ξ′y); they are equal by reciprocity (§10).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HarmonicKalker {
     /// Reduced frequency κ = ωa/V (–).
@@ -250,7 +259,13 @@ pub struct HarmonicKalker {
     pub c23: Complex64,
     /// C33(κ).
     pub c33: Complex64,
+    /// C23′(κ) = M′z/(G c³ ξ′y), the spin moment from lateral creepage (reciprocity check:
+    /// equal to `c23`).
+    pub c23_reciprocal: Complex64,
 }
+
+/// The four grid offsets (0, ½)² cells of the staircase averaging (`exact_contact.md` §6).
+pub const OFFSETS: [[f64; 2]; 4] = [[0.0, 0.0], [0.5, 0.0], [0.0, 0.5], [0.5, 0.5]];
 
 /// [`HarmonicKalker`] on one grid of `cells_per_axis` cells per axis, averaged over the four
 /// offsets (0, ½)² as [`crate::kalker_averaged`].
@@ -261,55 +276,89 @@ pub fn kalker_harmonic(
     cells_per_axis: usize,
     kappa: f64,
 ) -> Result<HarmonicKalker> {
-    crate::error::finite("kappa", kappa)?;
+    let mut v = kalker_harmonic_many(
+        material,
+        a_m,
+        b_m,
+        cells_per_axis,
+        &[kappa],
+        &OFFSETS,
+        1e-10,
+    )?;
+    v.pop().ok_or(Error::InvalidParameter {
+        name: "kappa",
+        value: kappa,
+        allowed: "one value",
+    })
+}
+
+/// [`HarmonicKalker`] at every reduced frequency of `kappas` on one grid of `cells_per_axis`
+/// cells per axis, averaged over `offsets` (each in [0, 1)², cells; [`OFFSETS`] for the
+/// four-offset mean, `&[[0.0, 0.0]]` for one grid): the solver of each offset is built once
+/// and reused for every κ (`exact_contact.md` §10). Each κ costs three harmonic solves per
+/// offset (ξ′x, ξ′y, φ′; M′z(ξ′y) gives C23′ from the ξ′y solve), each to the relative
+/// residual `tolerance` ([`Solver::harmonic_linear`]; 1e-10 in [`kalker_harmonic`]).
+pub fn kalker_harmonic_many(
+    material: &Material,
+    a_m: f64,
+    b_m: f64,
+    cells_per_axis: usize,
+    kappas: &[f64],
+    offsets: &[[f64; 2]],
+    tolerance: f64,
+) -> Result<Vec<HarmonicKalker>> {
+    for &kappa in kappas {
+        crate::error::finite("kappa", kappa)?;
+    }
+    if offsets.is_empty() {
+        return Err(Error::InvalidParameter {
+            name: "offsets",
+            value: 0.0,
+            allowed: "at least one grid offset",
+        });
+    }
     let g = material.shear_modulus_pa();
     let c = (a_m * b_m).sqrt();
-    let k = kappa / a_m;
     let zero = Complex64::new(0.0, 0.0);
-    let mut acc = HarmonicKalker {
-        kappa,
-        c11: zero,
-        c22: zero,
-        c23: zero,
-        c33: zero,
-    };
+    let mut acc: Vec<HarmonicKalker> = kappas
+        .iter()
+        .map(|&kappa| HarmonicKalker {
+            kappa,
+            c11: zero,
+            c22: zero,
+            c23: zero,
+            c33: zero,
+            c23_reciprocal: zero,
+        })
+        .collect();
     let xi = 1e-4;
     let phi = xi / c;
-    for off in [[0.0, 0.0], [0.5, 0.0], [0.0, 0.5], [0.5, 0.5]] {
+    let weight = 1.0 / offsets.len() as f64;
+    let one = Complex64::new(1.0, 0.0);
+    for &off in offsets {
         let (solver, normal, ratio) = ellipse_setup(material, a_m, b_m, cells_per_axis, off)?;
-        let one = Complex64::new(1.0, 0.0);
-        let sx = solver.harmonic_linear(
-            &normal,
-            k,
-            HarmonicCreepage {
+        let corr = |m: f64| weight * ratio.powf(m / 2.0);
+        for h in acc.iter_mut() {
+            let k = h.kappa / a_m;
+            let solve = |cr: HarmonicCreepage| solver.harmonic_linear(&normal, k, cr, tolerance);
+            let sx = solve(HarmonicCreepage {
                 xi_x: one * xi,
                 ..HarmonicCreepage::default()
-            },
-            1e-10,
-        )?;
-        let sy = solver.harmonic_linear(
-            &normal,
-            k,
-            HarmonicCreepage {
+            })?;
+            let sy = solve(HarmonicCreepage {
                 xi_y: one * xi,
                 ..HarmonicCreepage::default()
-            },
-            1e-10,
-        )?;
-        let ss = solver.harmonic_linear(
-            &normal,
-            k,
-            HarmonicCreepage {
+            })?;
+            let ss = solve(HarmonicCreepage {
                 spin_per_m: one * phi,
                 ..HarmonicCreepage::default()
-            },
-            1e-10,
-        )?;
-        let corr = |m: f64| 0.25 * ratio.powf(m / 2.0);
-        acc.c11 += -sx.fx_n / (g * c * c * xi) * corr(2.0);
-        acc.c22 += -sy.fy_n / (g * c * c * xi) * corr(2.0);
-        acc.c23 += -ss.fy_n / (g * c.powi(3) * phi) * corr(3.0);
-        acc.c33 += -ss.mz_nm / (g * c.powi(4) * phi) * corr(4.0);
+            })?;
+            h.c11 += -sx.fx_n / (g * c * c * xi) * corr(2.0);
+            h.c22 += -sy.fy_n / (g * c * c * xi) * corr(2.0);
+            h.c23 += -ss.fy_n / (g * c.powi(3) * phi) * corr(3.0);
+            h.c33 += -ss.mz_nm / (g * c.powi(4) * phi) * corr(4.0);
+            h.c23_reciprocal += sy.mz_nm / (g * c.powi(3) * xi) * corr(3.0);
+        }
     }
     Ok(acc)
 }
@@ -335,6 +384,7 @@ pub fn kalker_harmonic_extrapolated(
             c22: r(c1.c22, c2.c22),
             c23: r(c1.c23, c2.c23),
             c33: r(c1.c33, c2.c33),
+            c23_reciprocal: r(c1.c23_reciprocal, c2.c23_reciprocal),
         },
         c1,
         c2,

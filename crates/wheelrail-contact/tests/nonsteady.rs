@@ -267,3 +267,28 @@ fn harmonic_input_errors() {
         "{e}"
     );
 }
+
+#[test]
+fn reciprocity_holds_at_every_frequency() {
+    // Reciprocity of the linear theory, M′z(ξ′y)/ξ′y = −F′y(φ′)/φ′ = G c³ C23, holds in the
+    // continuum also for the harmonic problem: the operator ∂/∂x − ik is taken into minus its
+    // transpose by the mirror x → −x, as ∂/∂x is in the steady problem (exact_contact.md
+    // §10). On the grid: C23′(κ) = C23(κ) within 1 % (the steady grid value differs by
+    // 0.07 %), at κ = 0, 0.3, 1 on the reference ellipse, 16 cells per axis, one offset;
+    // the many-κ entry point equals the single-κ one (1e-12).
+    let m = Material::from_young(207e9, 0.3).unwrap();
+    let kappas = [0.0, 0.3, 1.0];
+    let v = kalker_harmonic_many(&m, REF_A_M, REF_B_M, 16, &kappas, &[[0.0, 0.0]], 1e-10).unwrap();
+    for h in &v {
+        let d = (h.c23_reciprocal - h.c23).norm() / h.c23.norm().max(0.05 * v[0].c23.norm());
+        assert!(
+            d < 1e-2,
+            "κ = {}: C23 {} vs C23′ {}",
+            h.kappa,
+            h.c23,
+            h.c23_reciprocal
+        );
+    }
+    let one = kalker_harmonic_many(&m, REF_A_M, REF_B_M, 16, &[0.3], &[[0.0, 0.0]], 1e-10).unwrap();
+    assert!((one[0].c11 - v[1].c11).norm() <= 1e-12 * v[1].c11.norm());
+}

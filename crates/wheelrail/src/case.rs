@@ -10,6 +10,7 @@
 
 use num_complex::Complex64;
 
+use crate::contact::exact::ExactLaw;
 use crate::contact::full_slip::{FullSlip, FullSlipInput};
 use crate::contact::low_spin::LowSpinLaw;
 use crate::contact::two_point::TwoPointContact;
@@ -33,28 +34,41 @@ pub enum ContactModel {
     HighSpin,
     /// Two points, each with the low-spin law (contact.md §5).
     TwoPoint,
+    /// Single point, exact: Kalker's three-dimensional rolling theory by the
+    /// boundary-element solver, linearised with its exact Jacobian (`exact_law.md`).
+    Exact,
 }
 
 impl ContactModel {
-    /// Every model, in the order of the command line's `--model` values.
+    /// The three models of Part 2, in the order of the command line's `--model` values: what
+    /// commands run when no model is named (`stability`).
     pub const ALL: [ContactModel; 3] = [
         ContactModel::LowSpin,
         ContactModel::HighSpin,
         ContactModel::TwoPoint,
     ];
 
-    /// The command-line name (`low-spin`, `high-spin`, `two-point`).
+    /// Every model that can be named: Part 2's three and the exact law.
+    pub const NAMED: [ContactModel; 4] = [
+        ContactModel::LowSpin,
+        ContactModel::HighSpin,
+        ContactModel::TwoPoint,
+        ContactModel::Exact,
+    ];
+
+    /// The command-line name (`low-spin`, `high-spin`, `two-point`, `exact`).
     pub fn name(&self) -> &'static str {
         match self {
             ContactModel::LowSpin => "low-spin",
             ContactModel::HighSpin => "high-spin",
             ContactModel::TwoPoint => "two-point",
+            ContactModel::Exact => "exact",
         }
     }
 
-    /// Parse a command-line name.
+    /// Parse a command-line name (any of [`ContactModel::NAMED`]).
     pub fn from_name(s: &str) -> Option<Self> {
-        ContactModel::ALL.into_iter().find(|m| m.name() == s)
+        ContactModel::NAMED.into_iter().find(|m| m.name() == s)
     }
 
     /// Whether the model has one contact point (a [`SinglePointCase`]).
@@ -75,9 +89,12 @@ pub enum SteadyContact {
         /// Its linearisation with the deck's load term.
         law: LinearisedLaw,
     },
+    /// Exact: the solver's steady state and Jacobian (frequency-dependent through the
+    /// transient factors).
+    Exact(Box<ExactLaw>),
 }
 
-/// A single-point case (low or high spin).
+/// A single-point case (low spin, high spin or exact).
 #[derive(Debug, Clone)]
 pub struct SinglePointCase {
     model: Model,
@@ -88,7 +105,7 @@ pub struct SinglePointCase {
 }
 
 impl SinglePointCase {
-    /// Build for `model` with a single-point law (`low-spin` or `high-spin`).
+    /// Build for `model` with a single-point law (`low-spin`, `high-spin` or `exact`).
     ///
     /// # Errors
     /// [`crate::Error::InvalidParameter`] for the two-point model or a bad deck value.
@@ -116,17 +133,21 @@ impl SinglePointCase {
                     law,
                 }
             }
+            ContactModel::Exact => {
+                SteadyContact::Exact(Box::new(ExactLaw::single_point(model, &geometry)?))
+            }
             ContactModel::TwoPoint => {
                 return Err(crate::Error::InvalidParameter {
                     name: "contact model",
                     value: f64::NAN,
-                    allowed: "low-spin or high-spin for a single-point case".into(),
+                    allowed: "low-spin, high-spin or exact for a single-point case".into(),
                 })
             }
         };
         let steady = match &contact {
             SteadyContact::LowSpin(l) => l.steady,
             SteadyContact::HighSpin { solution, .. } => solution.steady_forces(op.speed_m_s)?,
+            SteadyContact::Exact(l) => l.steady,
         };
         let system = SinglePoint::new(model, geo, hertz.stiffness_n_per_m, steady);
         Ok(SinglePointCase {
@@ -143,7 +164,7 @@ impl SinglePointCase {
         &self.model
     }
 
-    /// The contact model (`low-spin` or `high-spin`).
+    /// The contact model (`low-spin`, `high-spin` or `exact`).
     pub fn which(&self) -> ContactModel {
         self.which
     }
@@ -189,6 +210,7 @@ impl SinglePointCase {
                 &self.model.contact.transient,
             ),
             SteadyContact::HighSpin { law, .. } => Ok(*law),
+            SteadyContact::Exact(l) => l.linearise(freq_hz, &self.model.contact.transient),
         }
     }
 
@@ -314,7 +336,7 @@ impl TwoPointCase {
 /// A case of any contact model.
 #[derive(Debug, Clone)]
 pub enum Case {
-    /// One contact point (low or high spin).
+    /// One contact point (low spin, high spin or exact).
     Single(SinglePointCase),
     /// Two contact points.
     Two(TwoPointCase),

@@ -21,6 +21,17 @@ pub enum Error {
         /// Diagnostic detail (residual, iterations, inputs).
         detail: String,
     },
+    /// The exact rolling-contact solver failed (`exact_law.md` §7): its typed error, which
+    /// computation of the case it was, and what to change in the deck.
+    #[error("exact contact solver, {context}: {source}{}", advice(source))]
+    Contact {
+        /// What was being computed, with the case (K, a/b, grid), e.g.
+        /// "exact law at K = 51, a/b = 0.1244 on 40 × 40 cells".
+        context: String,
+        /// The solver's error.
+        #[source]
+        source: wheelrail_contact::Error,
+    },
     /// A linear system was singular (or numerically so).
     #[error("singular system in {what} at {} Hz", compact(*.freq_hz))]
     Singular {
@@ -29,6 +40,45 @@ pub enum Error {
         /// Frequency (Hz).
         freq_hz: f64,
     },
+}
+
+impl From<wheelrail_contact::Error> for Error {
+    fn from(source: wheelrail_contact::Error) -> Self {
+        Error::Contact {
+            context: "exact contact".into(),
+            source,
+        }
+    }
+}
+
+impl Error {
+    /// The exact solver's error `source` with the `context` of the computation.
+    pub fn contact(context: impl Into<String>, source: wheelrail_contact::Error) -> Self {
+        Error::Contact {
+            context: context.into(),
+            source,
+        }
+    }
+}
+
+/// What to change in the deck for an error of the exact solver (its message says what).
+fn advice(e: &wheelrail_contact::Error) -> &'static str {
+    use wheelrail_contact::Error as E;
+    match e {
+        E::GridTooCoarse { .. } => {
+            " (raise contact.exact.cells_per_axis, or contact.exact.kalker_cells / \
+             harmonic_cells for the Kalker coefficients and factors)"
+        }
+        E::NotConverged { .. } => {
+            " (loosen contact.exact.tolerance, or change the grid: contact.exact.cells_per_axis)"
+        }
+        E::CellAspect { .. } => {
+            " (the patch ratio a/b is outside 1/64 … 64, which an n × n grid of the patch \
+             cannot resolve: change contact.conformity or the curvatures)"
+        }
+        E::InvalidParameter { .. } => " (check the creepages, spin, friction and frequency)",
+        _ => "",
+    }
 }
 
 /// A number as the messages show it: plain in 1e-3 ≤ |v| < 1e6, else in exponent form,

@@ -213,6 +213,39 @@ pub enum Transient {
     },
     /// Steady (quasi-static) coefficients.
     Off,
+    /// Kalker's exact non-steady linear theory for harmonic creepage, solved on the patch by
+    /// the boundary-element solver: per-coefficient factors C_ij(κ)/C_ij(0)
+    /// (`exact_law.md` §3; `exact_contact.md` §10). For the low-spin, two-point and exact laws.
+    Kalker {
+        /// Cells per axis of the patch on which the factors are solved (≥ 16); the largest
+        /// tabulated reduced frequency is κ_max = 0.15 × cells.
+        cells_per_axis: usize,
+    },
+}
+
+/// Where the Kalker coefficients C11, C22, C23, C33 of the low-spin and two-point laws come
+/// from (`exact_law.md` §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KalkerSource {
+    /// Kalker's table with the rules of `contact.md` §3.2 (default).
+    Table,
+    /// The linear limit of the exact solver for the patch's g and ν, offset-averaged and
+    /// Richardson-extrapolated (`exact_contact.md` §6).
+    Solver,
+}
+
+/// Discretisation of the exact rolling-contact solver (`exact_law.md` §§1, 3, 5;
+/// `exact_contact.md` §4.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExactOptions {
+    /// Cells across each axis of the Hertz patch for the exact law's steady solve (≥ 16; 40
+    /// default: ≈ 20 ms per solve at the reference patch).
+    pub cells_per_axis: usize,
+    /// Tolerance of the tangential (Newton) solver on its relative residual (–).
+    pub tolerance: f64,
+    /// Cells per axis of the coarse grid of the Kalker-coefficient extrapolation (the fine
+    /// grid has twice as many; ≥ 16).
+    pub kalker_cells: usize,
 }
 
 /// Options of the contact laws.
@@ -224,6 +257,10 @@ pub struct ContactOptions {
     pub linearisation: Linearisation,
     /// Transient-creep model of the low-spin law.
     pub transient: Transient,
+    /// Source of the Kalker coefficients of the low-spin and two-point laws.
+    pub kalker: KalkerSource,
+    /// Discretisation of the exact rolling-contact solver.
+    pub exact: ExactOptions,
 }
 
 /// Which assembly of the single-point loop (README "Corrections" item 1).
@@ -419,6 +456,12 @@ impl Model {
                 load_term: LoadTerm::Full,
                 linearisation: Linearisation::Secant,
                 transient: Transient::Brush,
+                kalker: KalkerSource::Table,
+                exact: ExactOptions {
+                    cells_per_axis: 40,
+                    tolerance: 1e-8,
+                    kalker_cells: 20,
+                },
             },
             coupling: CouplingOptions {
                 form: CouplingForm::Corrected,

@@ -26,7 +26,10 @@
 //!   (README correction 2).
 
 use crate::error::{Error, Result};
+use crate::params::{ContactOptions, KalkerSource};
+use std::collections::HashMap;
 use std::f64::consts::PI;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Poisson-ratio nodes of the table.
 const NU_NODES: [f64; 3] = [0.0, 0.25, 0.5];
@@ -256,6 +259,65 @@ impl KalkerCoefficients {
             value: self.g,
             allowed: "≤ 1: C33 for a > b is not tabulated in CONTACT's linrol".to_string(),
         })
+    }
+
+    /// Coefficients at (g, ν) from the linear limit of the exact solver
+    /// (`exact_law.md` §5; `exact_contact.md` §6): offset-averaged on `cells` and 2 × `cells`
+    /// cells per axis of the ellipse and Richardson-extrapolated (order 1). C23 is the one
+    /// from the lateral force due to spin. Depends on g and ν only; computed once per
+    /// (g, ν, cells) within a process (a shared cache). C33 is given for every g.
+    ///
+    /// Cost: 24 linear solves (4 offsets × 3 creepages × 2 grids), ≈ 1 s at 20/40 cells.
+    ///
+    /// # Errors
+    /// [`Error::Contact`] from the solver (grid too coarse for g, non-convergence), or
+    /// [`Error::InvalidParameter`] for g ≤ 0 or ν outside [0, 0.5).
+    pub fn from_solver(g: f64, poisson_ratio: f64, cells: usize) -> Result<Self> {
+        if !(g.is_finite() && g > 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "ellipse ratio a/b",
+                value: g,
+                allowed: "finite and > 0".to_string(),
+            });
+        }
+        let key = (g.to_bits(), poisson_ratio.to_bits(), cells);
+        static CACHE: OnceLock<Mutex<HashMap<(u64, u64, usize), Arc<OnceLock<KalkerCoefficients>>>>> =
+            OnceLock::new();
+        let slot = {
+            let mut map = CACHE
+                .get_or_init(|| Mutex::new(HashMap::new()))
+                .lock()
+                .unwrap_or_else(|e| e.into_inner());
+            Arc::clone(map.entry(key).or_default())
+        };
+        if let Some(k) = slot.get() {
+            return Ok(*k);
+        }
+        // solved outside the map's lock: other (g, ν) proceed in parallel
+        let material = wheelrail_contact::Material::from_shear(1.0, poisson_ratio)
+            .map_err(|e| Error::contact("Kalker coefficients from the solver", e))?;
+        let (ex, _, _) = wheelrail_contact::kalker_extrapolated(&material, g, 1.0, cells)
+            .map_err(|e| Error::contact("Kalker coefficients from the solver", e))?;
+        let k = KalkerCoefficients {
+            g,
+            poisson_ratio,
+            c11: ex.c11,
+            c22: ex.c22,
+            c23: ex.c23,
+            c33: Some(ex.c33),
+        };
+        Ok(*slot.get_or_init(|| k))
+    }
+
+    /// The coefficients the contact options ask for at (g, ν): the table ([`Self::new`]) or
+    /// the exact solver ([`Self::from_solver`] on `options.exact.kalker_cells`).
+    pub fn for_options(g: f64, poisson_ratio: f64, options: &ContactOptions) -> Result<Self> {
+        match options.kalker {
+            KalkerSource::Table => Self::new(g, poisson_ratio),
+            KalkerSource::Solver => {
+                Self::from_solver(g, poisson_ratio, options.exact.kalker_cells)
+            }
+        }
     }
 
     /// Dimensional coefficients f11 = G c² C11 (N), f22 = G c² C22 (N), f23 = G c³ C23 (N m),

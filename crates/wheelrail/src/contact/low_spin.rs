@@ -18,7 +18,7 @@
 //!   linearisations.
 
 use crate::contact::kalker::{KalkerCoefficients, KalkerForces};
-use crate::contact::transient::{reduced_frequency, transient_factors};
+use crate::contact::transient::{factor_matrix, reduced_frequency, transient_factors};
 use crate::contact::{LinearisedLaw, SteadyForces};
 use crate::error::{require_finite as finite, require_positive as positive};
 use crate::error::{Error, Result};
@@ -200,7 +200,8 @@ impl LowSpinLaw {
     pub fn single_point(model: &Model, geometry: &SteadyGeometry) -> Result<Self> {
         let op = &model.operating;
         let (geo, hertz) = (&geometry.conformal, geometry.hertz);
-        let kalker = KalkerCoefficients::new(hertz.g, model.material.poisson_ratio)?;
+        let kalker =
+            KalkerCoefficients::for_options(hertz.g, model.material.poisson_ratio, &model.contact)?;
         LowSpinLaw::new(
             hertz,
             kalker,
@@ -290,16 +291,26 @@ impl LowSpinLaw {
         transient: &Transient,
     ) -> Result<LinearisedLaw> {
         let kappa = reduced_frequency(freq_hz, self.hertz.a_m, self.speed_m_s)?;
-        let (ra, rb) = transient_factors(transient, kappa)?;
         let m = match linearisation {
             Linearisation::Secant => self.cache.secant,
             Linearisation::Tangent => self.cache.tangent,
         };
         let mut law = LinearisedLaw::zero();
-        for (row, mr) in law.s_matrix.iter_mut().zip(m.iter()) {
-            row[0] = ra * mr[0];
-            row[1] = ra * mr[1];
-            row[2] = rb * mr[2];
+        if let Transient::Kalker { .. } = transient {
+            // one factor per entry (exact_law.md §3.1)
+            let t = factor_matrix(transient, kappa, self.hertz.g, self.kalker.poisson_ratio)?;
+            for ((row, mr), tr) in law.s_matrix.iter_mut().zip(m.iter()).zip(t.iter()) {
+                for c in 0..3 {
+                    row[c] = tr[c] * mr[c];
+                }
+            }
+        } else {
+            let (ra, rb) = transient_factors(transient, kappa)?;
+            for (row, mr) in law.s_matrix.iter_mut().zip(m.iter()) {
+                row[0] = ra * mr[0];
+                row[1] = ra * mr[1];
+                row[2] = rb * mr[2];
+            }
         }
         let p = self.cache.load;
         law.load_term = [

@@ -7,7 +7,9 @@
 
 use num_complex::Complex64;
 
+pub mod exact;
 pub mod full_slip;
+pub mod harmonic;
 pub mod kalker;
 pub mod low_spin;
 pub mod transient;

@@ -26,6 +26,7 @@
 //! every κ (the quadrature's grows linearly with κ).
 
 use crate::error::{Error, Result};
+use crate::numerics::chebyshev::Chebyshev;
 use crate::numerics::gauss::GaussLegendre;
 use crate::params::Transient;
 use num_complex::Complex64;
@@ -257,61 +258,32 @@ const CHEB_DEGREE: usize = 48;
 /// so the expansion converges geometrically; its error against the quadrature is below
 /// 1e-13 (tested), far below the quadrature's own accuracy. Cost: one Clenshaw recurrence
 /// (≈ 0.1 µs) instead of 60–120 complex exponentials.
-struct Chebyshev {
-    ra: [Complex64; CHEB_DEGREE],
-    rb: [Complex64; CHEB_DEGREE],
+struct BrushSeries {
+    ra: Chebyshev,
+    rb: Chebyshev,
 }
 
-impl Chebyshev {
+impl BrushSeries {
     fn build() -> Self {
-        let n = CHEB_DEGREE;
-        let mut fa = vec![Complex64::new(0.0, 0.0); n];
-        let mut fb = vec![Complex64::new(0.0, 0.0); n];
-        for k in 0..n {
-            let x = (PI * (k as f64 + 0.5) / n as f64).cos();
-            let kappa = 0.5 * CHEB_KAPPA_MAX * (x + 1.0);
-            let (a, b) = brush_with_panels(kappa, panels_for(kappa) + 2);
-            fa[k] = a;
-            fb[k] = b;
+        let kappas = Chebyshev::nodes(CHEB_DEGREE, CHEB_KAPPA_MAX);
+        let (fa, fb): (Vec<Complex64>, Vec<Complex64>) = kappas
+            .iter()
+            .map(|&kappa| brush_with_panels(kappa, panels_for(kappa) + 2))
+            .unzip();
+        BrushSeries {
+            ra: Chebyshev::fit(&fa, CHEB_KAPPA_MAX),
+            rb: Chebyshev::fit(&fb, CHEB_KAPPA_MAX),
         }
-        let mut ra = [Complex64::new(0.0, 0.0); CHEB_DEGREE];
-        let mut rb = [Complex64::new(0.0, 0.0); CHEB_DEGREE];
-        for j in 0..n {
-            let mut sa = Complex64::new(0.0, 0.0);
-            let mut sb = Complex64::new(0.0, 0.0);
-            for k in 0..n {
-                let c = (PI * j as f64 * (k as f64 + 0.5) / n as f64).cos();
-                sa += fa[k] * c;
-                sb += fb[k] * c;
-            }
-            let scale = if j == 0 { 1.0 } else { 2.0 } / n as f64;
-            ra[j] = sa * scale;
-            rb[j] = sb * scale;
-        }
-        Chebyshev { ra, rb }
     }
 
     fn eval(&self, kappa: f64) -> (Complex64, Complex64) {
-        let x = 2.0 * kappa / CHEB_KAPPA_MAX - 1.0;
-        // both Clenshaw recurrences in one pass
-        let z = Complex64::new(0.0, 0.0);
-        let (mut a1, mut a2, mut b1, mut b2) = (z, z, z, z);
-        let x2 = 2.0 * x;
-        for j in (1..CHEB_DEGREE).rev() {
-            let a0 = self.ra[j] + a1 * x2 - a2;
-            a2 = a1;
-            a1 = a0;
-            let b0 = self.rb[j] + b1 * x2 - b2;
-            b2 = b1;
-            b1 = b0;
-        }
-        (self.ra[0] + a1 * x - a2, self.rb[0] + b1 * x - b2)
+        (self.ra.eval(kappa), self.rb.eval(kappa))
     }
 }
 
-fn chebyshev() -> &'static Chebyshev {
-    static CHEB: OnceLock<Chebyshev> = OnceLock::new();
-    CHEB.get_or_init(Chebyshev::build)
+fn chebyshev() -> &'static BrushSeries {
+    static CHEB: OnceLock<BrushSeries> = OnceLock::new();
+    CHEB.get_or_init(BrushSeries::build)
 }
 
 /// The brush factors by direct quadrature (no Chebyshev, no expansion), for tests; its
@@ -348,7 +320,8 @@ pub fn reduced_frequency(freq_hz: f64, a_m: f64, speed_m_s: f64) -> Result<f64> 
 
 /// Transient factors (R_A, R_B) of the chosen model at reduced frequency κ (–):
 /// brush model, first-order lag (same factor for both), or (1, 1) for [`Transient::Off`]
-/// (`docs/model/contact.md` §3.5).
+/// (`docs/model/contact.md` §3.5). [`Transient::Kalker`] has one factor per coefficient and
+/// depends on the patch: use [`factor_matrix`] ([`Error::InvalidParameter`] here).
 pub fn transient_factors(model: &Transient, kappa: f64) -> Result<(Complex64, Complex64)> {
     match *model {
         Transient::Brush => brush_factors(kappa),
@@ -366,6 +339,41 @@ pub fn transient_factors(model: &Transient, kappa: f64) -> Result<(Complex64, Co
             Ok((r, r))
         }
         Transient::Off => Ok((Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0))),
+        Transient::Kalker { cells_per_axis } => Err(Error::InvalidParameter {
+            name: "transient (kalker)",
+            value: cells_per_axis as f64,
+            allowed: "a model with two factors (brush, lag, off); Kalker's non-steady factors \
+                      depend on the patch (transient::factor_matrix)"
+                .to_string(),
+        }),
+    }
+}
+
+/// The per-entry transient factors T (–) that multiply a quasi-static linearised law,
+/// S_ij(ω) = T_ij S_ij(0), rows Q_x, Q_y, M_z, columns ξx, ξy, ξs, at reduced frequency κ on
+/// a patch of ratio g = a/b and Poisson's ratio ν (`exact_law.md` §3.1):
+///
+/// - brush (`contact.md` §3.5): the creepage columns R_A(κ), the spin column R_B(κ);
+/// - first-order lag: r(κ) everywhere; off: 1;
+/// - Kalker (`exact_contact.md` §10): [`crate::contact::harmonic::factor_matrix`] of the
+///   harmonic ratios C_ij(κ)/C_ij(0) of the patch (tabulated once per (g, ν)).
+pub fn factor_matrix(
+    model: &Transient,
+    kappa: f64,
+    g: f64,
+    poisson_ratio: f64,
+) -> Result<[[Complex64; 3]; 3]> {
+    match *model {
+        Transient::Kalker { cells_per_axis } => {
+            let table = crate::contact::harmonic::table(g, poisson_ratio, cells_per_axis)?;
+            Ok(crate::contact::harmonic::factor_matrix(
+                &table.ratios(kappa)?,
+            ))
+        }
+        _ => {
+            let (ra, rb) = transient_factors(model, kappa)?;
+            Ok([[ra, ra, rb]; 3])
+        }
     }
 }
 

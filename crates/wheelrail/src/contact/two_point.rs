@@ -101,7 +101,8 @@ impl TwoPointContact {
             SpinReference::ContactCentre => y0,
         };
         let hertz = SteadyGeometry::two_point_circle(model)?;
-        let kalker = KalkerCoefficients::new(hertz.g, model.material.poisson_ratio)?;
+        let kalker =
+            KalkerCoefficients::for_options(hertz.g, model.material.poisson_ratio, &model.contact)?;
         let g_mod = model.material.shear_modulus_pa();
         let make = |i: usize| -> Result<TwoPointPoint> {
             let spin_offset = -xs * (ys[i] - y_ref);

@@ -2,6 +2,7 @@
 //! Gauss quadrature, small dense complex linear algebra, small symmetric eigenproblems.
 
 pub mod carlson;
+pub mod chebyshev;
 pub mod eigen;
 pub mod gauss;
 pub mod linalg;
