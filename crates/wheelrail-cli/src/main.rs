@@ -56,6 +56,8 @@ enum Command {
     Reproduce(commands::reproduce::ReproduceCmd),
     /// Vary deck keys over a grid (parallel, resumable, shardable); `sweep merge DIR` joins shards.
     Sweep(commands::sweep::SweepCmd),
+    /// Exact rolling contact of the deck (Kalker's 3-D theory): coefficients, forces, Jacobian, traction and stick/slip map.
+    RollingContact(commands::rolling_contact::RollingContactCmd),
 }
 
 /// The error of every command: the I/O boundary's one error type, with its exit code
@@ -88,6 +90,7 @@ fn main() -> ExitCode {
         Command::Stability(c) => c.run(&cli.deck),
         Command::Reproduce(c) => c.run(&cli.deck),
         Command::Sweep(c) => c.run(&cli.deck),
+        Command::RollingContact(c) => c.run(&cli.deck),
     };
     exit_code(result.and_then(|()| output::flush_stdout()))
 }

@@ -160,6 +160,15 @@ fn reference_outputs_unchanged_by_the_asymptotics() {
         {
             w.remove("conicity_rad");
         }
+        // issue 12 added the deck keys contact.kalker and [contact.exact] (defaults: the
+        // table and unused grids); every number of the fixtures is compared as before
+        if let Some(c) = now
+            .pointer_mut("/deck/contact")
+            .and_then(|c| c.as_object_mut())
+        {
+            c.remove("kalker");
+            c.remove("exact");
+        }
         let w = if name.starts_with("stability") {
             worst(&now, &fixture(&name), &name)
         } else {

@@ -26,6 +26,9 @@ pub struct DeckState {
     pub transient: &'static str,
     /// First-order-lag relaxation length over a (–).
     pub lag_length_over_a: f64,
+    /// Cells per axis of the patch for Kalker's harmonic transient factors
+    /// (`contact.transient = "kalker"`, `exact_law.md` §3.2).
+    pub harmonic_cells: usize,
 }
 
 impl DeckState {
@@ -46,6 +49,7 @@ impl DeckState {
             web_stiffness_factor,
             transient: "brush",
             lag_length_over_a: 3.0 * std::f64::consts::PI / 16.0,
+            harmonic_cells: 20,
         }
     }
 
@@ -67,6 +71,9 @@ impl DeckState {
                 relaxation_length_over_a: self.lag_length_over_a,
             },
             "off" => Transient::Off,
+            "kalker" => Transient::Kalker {
+                cells_per_axis: self.harmonic_cells,
+            },
             _ => Transient::Brush,
         };
         self.model
@@ -281,12 +288,31 @@ static PARAMS: &[Param] = &[
         doc: "low-spin linearisation about the saturated steady point (contact.md 3.4)",
         get: |st| Value::Str(match st.model.contact.linearisation { Linearisation::Secant => "secant", Linearisation::Tangent => "tangent" }.into()),
         set: |st, v| st.model.contact.linearisation = if s(v) == "tangent" { Linearisation::Tangent } else { Linearisation::Secant } },
-    Param { key: "contact.transient", kind: Kind::Choice(&["brush", "lag", "off"]), unit: "-",
-        doc: "low-spin transient creep: brush-model R_A, R_B; first-order lag; or off (contact.md 3.5)",
+    Param { key: "contact.transient", kind: Kind::Choice(&["brush", "lag", "off", "kalker"]), unit: "-",
+        doc: "low-spin transient creep: brush-model R_A, R_B; first-order lag; or off (contact.md 3.5); kalker: Kalker's exact non-steady theory, per coefficient (exact_law.md 3; also for the exact law)",
         get: |st| Value::Str(st.transient.into()),
-        set: |st, v| st.transient = match s(v) { "lag" => "lag", "off" => "off", _ => "brush" } },
+        set: |st, v| st.transient = match s(v) { "lag" => "lag", "off" => "off", "kalker" => "kalker", _ => "brush" } },
     float_param!("contact.lag_length_over_a", POS, "-",
         "relaxation length / a of the first-order lag (3*pi/16 matches the brush model at low frequency)", |st| st.lag_length_over_a),
+    // ---- exact contact (issue 12; exact_law.md)
+    Param { key: "contact.kalker", kind: Kind::Choice(&["table", "solver"]), unit: "-",
+        doc: "Kalker coefficients of the low-spin and two-point laws: Kalker's table (contact.md 3.2) or the exact solver's linear limit for the patch's g, nu (exact_law.md 5)",
+        get: |st| Value::Str(match st.model.contact.kalker { KalkerSource::Table => "table", KalkerSource::Solver => "solver" }.into()),
+        set: |st, v| st.model.contact.kalker = if s(v) == "solver" { KalkerSource::Solver } else { KalkerSource::Table } },
+    Param { key: "contact.exact.cells_per_axis", kind: Kind::Int { min: 16, max: 400 }, unit: "-",
+        doc: "cells across each axis of the Hertz patch for the exact law's steady solve (--model exact; exact_law.md 1)",
+        get: |st| Value::Int(st.model.contact.exact.cells_per_axis as i64),
+        set: |st, v| st.model.contact.exact.cells_per_axis = match v { Value::Int(i) => *i as usize, _ => 40 } },
+    float_param!("contact.exact.tolerance", Kind::Float { min: Bound::Incl(1e-14), max: Bound::Incl(1e-3) }, "-",
+        "relative residual of the exact law's tangential Newton solve (exact_contact.md 5.2)", |st| st.model.contact.exact.tolerance),
+    Param { key: "contact.exact.kalker_cells", kind: Kind::Int { min: 16, max: 200 }, unit: "-",
+        doc: "cells per axis of the coarse grid of the solver's Kalker coefficients (contact.kalker = solver; the fine grid has twice as many; exact_law.md 5)",
+        get: |st| Value::Int(st.model.contact.exact.kalker_cells as i64),
+        set: |st, v| st.model.contact.exact.kalker_cells = match v { Value::Int(i) => *i as usize, _ => 20 } },
+    Param { key: "contact.exact.harmonic_cells", kind: Kind::Int { min: 16, max: 80 }, unit: "-",
+        doc: "cells per axis of the patch for Kalker's harmonic transient factors (contact.transient = kalker); kappa_max = 0.15 x cells (exact_law.md 3.2)",
+        get: |st| Value::Int(st.harmonic_cells as i64),
+        set: |st, v| st.harmonic_cells = match v { Value::Int(i) => *i as usize, _ => 20 } },
     // ---- wheel
     float_param!("wheel.radius_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(5.0) }, "m",
         "wheel rolling radius R1", |st| st.model.wheel.radius_m),

@@ -10,7 +10,7 @@ use crate::{CliError, DeckArgs};
 #[derive(clap::Args, Debug)]
 pub struct CreepCmd {
     /// Contact model.
-    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point"])]
+    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point", "exact"])]
     model: String,
     /// Frequency at which the law is linearised (Hz); matters for transient creep.
     #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]

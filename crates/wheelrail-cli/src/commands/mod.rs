@@ -6,6 +6,7 @@ pub mod deck;
 pub mod receptance;
 pub mod reproduce;
 pub mod response;
+pub mod rolling_contact;
 pub mod stability;
 pub mod sweep;
 pub mod wear_modes;

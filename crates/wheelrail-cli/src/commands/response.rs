@@ -13,7 +13,7 @@ use crate::{CliError, DeckArgs};
 #[derive(clap::Args, Debug)]
 pub struct ResponseCmd {
     /// Contact model.
-    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point"])]
+    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point", "exact"])]
     model: String,
     #[command(flatten)]
     freq: FreqArgs,

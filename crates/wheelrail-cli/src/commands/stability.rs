@@ -10,7 +10,7 @@ use crate::{CliError, DeckArgs};
 #[derive(clap::Args, Debug)]
 pub struct StabilityCmd {
     /// Contact model(s); default: all three.
-    #[arg(long, value_parser = ["low-spin", "high-spin", "two-point"])]
+    #[arg(long, value_parser = ["low-spin", "high-spin", "two-point", "exact"])]
     model: Vec<String>,
     /// Upper end of the frequency axis of the contour (Hz).
     #[arg(long, default_value_t = stability::DEFAULT_RANGE_HZ.1, allow_hyphen_values = true)]

@@ -23,7 +23,7 @@ pub struct SweepCmd {
     #[arg(long, value_name = "KEY=GRID")]
     vary: Vec<String>,
     /// Contact model.
-    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point"])]
+    #[arg(long, default_value = "high-spin", value_parser = ["low-spin", "high-spin", "two-point", "exact"])]
     model: String,
     #[command(flatten)]
     freq: FreqArgs,

@@ -12,7 +12,7 @@ pub struct ContactSummary {
     pub geometry: ConformalGeometry,
     /// Hertz ellipse of the single contact.
     pub hertz: Hertz,
-    /// Kalker coefficients at its g and ν.
+    /// Kalker coefficients at its g and ν (from the deck's `contact.kalker` source).
     pub kalker: KalkerCoefficients,
     /// Hertz circle of each two-point contact (P0/2 each).
     pub circle: Hertz,
@@ -25,7 +25,9 @@ impl ContactSummary {
             conformal: geometry,
             hertz,
         } = SteadyGeometry::of(m)?;
-        let kalker = KalkerCoefficients::new(hertz.g, m.material.poisson_ratio)?;
+        // the table by default; the solver's linear limit with contact.kalker = solver
+        let kalker =
+            KalkerCoefficients::for_options(hertz.g, m.material.poisson_ratio, &m.contact)?;
         let circle = SteadyGeometry::two_point_circle(m)?;
         Ok(ContactSummary {
             geometry,

@@ -58,6 +58,14 @@ pub fn creep_json(model: &Model, which: ContactModel, freq_hz: f64) -> Result<se
             if let Some(o) = v.as_object_mut() {
                 o.insert("model".into(), json!(which.name()));
                 o.insert("freq_hz".into(), json!(freq_hz));
+                // the exact law adds its residual, grid and diagnostics (exact_law.md §6)
+                if let wheelrail::case::SteadyContact::Exact(l) = case.contact() {
+                    if let Some(d) = super::rolling_contact::exact_diagnostics_json(l).as_object() {
+                        for (k, x) in d {
+                            o.insert(k.clone(), x.clone());
+                        }
+                    }
+                }
             }
             v
         }

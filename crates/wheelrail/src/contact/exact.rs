@@ -19,11 +19,14 @@ use std::sync::Arc;
 
 use wheelrail_contact as wc;
 
+/// The solver's types that the exact law exposes (grid, fields, cell states).
+pub use wheelrail_contact::{CellState, Grid, SteadyState};
+
 use crate::contact::low_spin::Creepages;
 use crate::contact::transient::{factor_matrix, reduced_frequency};
 use crate::contact::{LinearisedLaw, SteadyForces};
-use crate::error::{require_finite as finite, require_positive as positive};
 use crate::error::{compact, Error, Result};
+use crate::error::{require_finite as finite, require_positive as positive};
 use crate::geometry::hertz::Hertz;
 use crate::geometry::SteadyGeometry;
 use crate::params::{Model, Transient};
@@ -117,7 +120,8 @@ impl ExactLaw {
         );
         let err = |e: wc::Error| Error::contact(context.clone(), e);
         let nu = model.material.poisson_ratio;
-        let material = wc::Material::from_young(model.material.youngs_modulus_pa, nu).map_err(err)?;
+        let material =
+            wc::Material::from_young(model.material.youngs_modulus_pa, nu).map_err(err)?;
         let grid = wc::Grid::covering(hertz.a_m, hertz.b_m, n, n, GRID_MARGIN).map_err(err)?;
         let solver = wc::Solver::new(grid.clone(), material);
         // κ_H·(A, B) with the true E* gives the core's Hertz ellipse (exact_law.md §1)

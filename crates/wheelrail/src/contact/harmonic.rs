@@ -148,9 +148,8 @@ impl HarmonicTable {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        let coeffs = |h: &wheelrail_contact::HarmonicKalker| {
-            [h.c11, h.c22, h.c23, h.c23_reciprocal, h.c33]
-        };
+        let coeffs =
+            |h: &wheelrail_contact::HarmonicKalker| [h.c11, h.c22, h.c23, h.c23_reciprocal, h.c33];
         let c0 = coeffs(&solved[0]);
         let steady = c0.map(|c| c.re);
         let mut inverse: [Vec<Complex64>; 5] = Default::default();
@@ -196,7 +195,6 @@ impl HarmonicTable {
         let r = if kappa < 0.0 { r.map(|z| z.conj()) } else { r };
         Ok(HarmonicRatios::from_array(r))
     }
-
 }
 
 type Slot = Arc<OnceLock<std::result::Result<Arc<HarmonicTable>, Error>>>;

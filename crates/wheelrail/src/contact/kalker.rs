@@ -281,8 +281,9 @@ impl KalkerCoefficients {
             });
         }
         let key = (g.to_bits(), poisson_ratio.to_bits(), cells);
-        static CACHE: OnceLock<Mutex<HashMap<(u64, u64, usize), Arc<OnceLock<KalkerCoefficients>>>>> =
-            OnceLock::new();
+        static CACHE: OnceLock<
+            Mutex<HashMap<(u64, u64, usize), Arc<OnceLock<KalkerCoefficients>>>>,
+        > = OnceLock::new();
         let slot = {
             let mut map = CACHE
                 .get_or_init(|| Mutex::new(HashMap::new()))
@@ -314,9 +315,7 @@ impl KalkerCoefficients {
     pub fn for_options(g: f64, poisson_ratio: f64, options: &ContactOptions) -> Result<Self> {
         match options.kalker {
             KalkerSource::Table => Self::new(g, poisson_ratio),
-            KalkerSource::Solver => {
-                Self::from_solver(g, poisson_ratio, options.exact.kalker_cells)
-            }
+            KalkerSource::Solver => Self::from_solver(g, poisson_ratio, options.exact.kalker_cells),
         }
     }
 
