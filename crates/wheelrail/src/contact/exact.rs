@@ -4,8 +4,8 @@
 //! Jacobian, including the load column ∂/∂P, as the linearised law.
 //!
 //! - Patch: the core's Hertz ellipse at P0 (with κ_H), obtained by the solver's own normal
-//!   solve on the gap κ_H(A x² + B y²) with the true material (Hertz depends on A/E*, B/E*
-//!   only, so the two are the same ellipse; `exact_law.md` §1).
+//!   solve on the gap (A x² + B y²)/κ_H with the true material (Hertz depends on A E*, B E*
+//!   and P only, so the two are the same ellipse; `exact_law.md` §1).
 //! - Tangential problem with the true G, ν, μ and (ξx0, ξy0, ξs = sin γ/R1).
 //! - Steady forces (Q_x0, Q_y0, M_z0) about the patch centre; W0 from
 //!   [`crate::wear::power::mean_power_w`] (`conventions.md` §3).
@@ -124,12 +124,12 @@ impl ExactLaw {
             wc::Material::from_young(model.material.youngs_modulus_pa, nu).map_err(err)?;
         let grid = wc::Grid::covering(hertz.a_m, hertz.b_m, n, n, GRID_MARGIN).map_err(err)?;
         let solver = wc::Solver::new(grid.clone(), material);
-        // κ_H·(A, B) with the true E* gives the core's Hertz ellipse (exact_law.md §1)
+        // (A, B)/κ_H with the true E* gives the core's Hertz ellipse (exact_law.md §1)
         let kh = op.hertz_compliance_factor;
         let problem = wc::SteadyProblem {
             gap: wc::Gap::Quadratic {
-                coeff_x_per_m: kh * geo.curvature_a_per_m,
-                coeff_y_per_m: kh * geo.curvature_b_per_m,
+                coeff_x_per_m: geo.curvature_a_per_m / kh,
+                coeff_y_per_m: geo.curvature_b_per_m / kh,
             },
             load_n: op.load_n,
             creepage: wc::Creepage {
