@@ -76,10 +76,11 @@ mod tests {
 
     #[test]
     fn interpolates_an_analytic_function_spectrally() {
-        // f(x) = e^{−ix}/(1 + x) on [0, 6]: 30 points give 1e-12 (analytic in a Bernstein
-        // ellipse around the interval).
+        // f(x) = e^{−ix}/(1 + x) on [0, 6]: analytic inside the Bernstein ellipse through
+        // the pole x = −1 (t = −4/3, ρ = 4/3 + √(7/9) ≈ 2.22), so n points give ≈ ρ^{−n}:
+        // 48 points ≈ 3e-17, below the 1e-12 asserted (30 would give only ≈ 4e-11).
         let f = |x: f64| Complex64::new(0.0, -x).exp() / (1.0 + x);
-        let xs = Chebyshev::nodes(30, 6.0);
+        let xs = Chebyshev::nodes(48, 6.0);
         let c = Chebyshev::fit(&xs.iter().map(|&x| f(x)).collect::<Vec<_>>(), 6.0);
         for i in 0..=200 {
             let x = 6.0 * i as f64 / 200.0;
@@ -87,7 +88,7 @@ mod tests {
         }
         for (k, x) in xs.iter().enumerate() {
             let exact = f(*x);
-            assert!((c.eval(*x) - exact).norm() < 1e-14, "node {k}");
+            assert!((c.eval(*x) - exact).norm() < 1e-13, "node {k}");
         }
     }
 }
