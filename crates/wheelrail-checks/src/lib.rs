@@ -28,6 +28,7 @@ pub mod claim;
 mod ctx;
 mod fmt;
 mod group_contact;
+mod group_exact;
 mod group_internal;
 mod group_track;
 mod group_two_point;
@@ -107,6 +108,22 @@ pub fn claim(id: &str) -> Option<&'static Claim> {
 pub fn evaluate_all() -> Vec<Check> {
     let ctx = Ctx::new();
     evaluate_with(&ctx)
+}
+
+/// The extension records (issue 12: the exact contact law, X1, X2), in order; not claims of
+/// Part 2, so not among [`claims`] (the 67 rows stay as they are).
+pub fn extension_claims() -> impl Iterator<Item = &'static Claim> {
+    group_exact::CLAIMS.iter()
+}
+
+/// Evaluate the extension records ([`extension_claims`]) with an existing context.
+pub fn evaluate_extensions(ctx: &Ctx) -> Vec<Check> {
+    let mut out = Vec::new();
+    for c in group_exact::CLAIMS {
+        let chk = claim::check_of(c, ctx, &out);
+        out.push(chk);
+    }
+    out
 }
 
 /// Evaluate every check with an existing context (its caches are reused).
