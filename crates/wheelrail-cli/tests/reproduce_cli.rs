@@ -28,8 +28,22 @@ fn reproduce_writes_every_figure_and_the_report() {
         String::from_utf8_lossy(&out.stderr)
     );
     let names = [
-        "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7a", "fig7b", "fig7c", "fig8", "fig9",
-        "fig10", "signs",
+        "fig1",
+        "fig2",
+        "fig3",
+        "fig4",
+        "fig5",
+        "fig6",
+        "fig7a",
+        "fig7b",
+        "fig7c",
+        "fig8",
+        "fig9",
+        "fig10",
+        "signs", // issue 12: the exact contact law
+        "exact_fig2",
+        "exact_fig7a",
+        "exact_patch",
     ];
     let html = std::fs::read_to_string(dir.join("index.html")).expect("report");
     for sub in ["", "paper-1997/"] {

@@ -13,6 +13,9 @@ use crate::commands::response;
 use crate::commands::wear_modes;
 use crate::CliError;
 
+/// The exact contact law's figures (issue 12).
+pub mod exact;
+
 /// One output figure.
 pub struct FigureOut {
     /// File stem, e.g. `fig1`.
@@ -504,5 +507,15 @@ pub fn all(
         csv: curves_csv(freqs, &[("w", &csig)]),
         figure: Figure::new("Steady-creepage signs: W′ for the four combinations", (1600, 600)).with_grid(1, 2).with_plot(re_panel("Re W′")).with_plot(ph),
     });
+    // issue 12: the exact contact law beside the other two
+    out.extend(exact::figures(
+        model,
+        freqs,
+        surface_freqs,
+        ks,
+        &rail,
+        &lo,
+        &hi,
+    )?);
     Ok(out)
 }

@@ -28,8 +28,11 @@ pub struct ClaimRow {
 
 /// The acceptance checks, evaluated now from the claim records of `wheelrail-checks`.
 pub fn checks() -> Vec<ClaimRow> {
-    wheelrail_checks::evaluate_all()
-        .into_iter()
+    // the 67 claims of Part 2, then the extension rows of issue 12 (X1, X2: the exact law)
+    let ctx = wheelrail_checks::Ctx::new();
+    let mut all = wheelrail_checks::evaluate_with(&ctx);
+    all.extend(wheelrail_checks::evaluate_extensions(&ctx));
+    all.into_iter()
         .map(|c| ClaimRow {
             pass: c.status == wheelrail_checks::Status::Pass,
             id: c.id,
