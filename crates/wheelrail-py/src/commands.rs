@@ -114,6 +114,27 @@ pub(crate) fn creep<'py>(
     })
 }
 
+/// The exact rolling-contact solution of the deck's single contact: Kalker coefficients,
+/// steady forces, Jacobian with the load column, diagnostics and the per-cell fields
+/// (`wheelrail rolling-contact --json`, `docs/model/exact_law.md` §6).
+#[pyfunction]
+#[pyo3(signature = (*, deck=None, preset=None, set=None))]
+pub(crate) fn rolling_contact<'py>(
+    py: Python<'py>,
+    deck: Option<&Bound<'py, PyAny>>,
+    preset: Option<&Bound<'py, PyAny>>,
+    set: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let input = DeckInput::extract(deck, preset, set)?;
+    run_json(py, move || {
+        let m = input.load()?.validate()?;
+        let (case, k) = outputs::rolling_contact::solve(&m)?;
+        Ok(outputs::rolling_contact::rolling_contact_json(
+            &m, &case, &k, true,
+        )?)
+    })
+}
+
 /// Forced response to the railhead ripple (`wheelrail response --json`).
 #[pyfunction]
 #[pyo3(signature = (model="high-spin", freq_hz=None, *, freq_linear=false, deck=None, preset=None, set=None))]

@@ -15,6 +15,7 @@ Python                   command line
 ``stability()``          ``wheelrail stability --json``
 ``sweep(vary)``          ``wheelrail sweep --vary ...``
 ``deck()``               ``wheelrail deck --json``
+``rolling_contact()``    ``wheelrail rolling-contact --json``
 =======================  ==========================================
 
 and takes the deck as the command line does, applied in this order: the embedded
@@ -63,6 +64,7 @@ __all__ = [
     "presets",
     "receptance",
     "response",
+    "rolling_contact",
     "solve_case",
     "solve_cases",
     "stability",
@@ -70,6 +72,7 @@ __all__ = [
     "sweep_cases",
     "wear_modes",
     "MODELS",
+    "ALL_MODELS",
     "COMPLEX_KEYS",
 ]
 
@@ -77,6 +80,10 @@ __version__: str = _native.__version__
 
 #: The contact models (Part 2 section 3 (a)-(c)).
 MODELS = ("low-spin", "high-spin", "two-point")
+
+#: Every model that ``model=`` accepts: Part 2's three and the exact law (issue 12,
+#: ``docs/model/exact_law.md``).
+ALL_MODELS = MODELS + ("exact",)
 
 #: The keys holding complex amplitudes (``complex128`` arrays), per function. In
 #: ``response`` every array under ``response``, ``response_displacement`` and
@@ -232,7 +239,8 @@ def creep(
     Parameters
     ----------
     model
-        ``"low-spin"``, ``"high-spin"`` or ``"two-point"``.
+        ``"low-spin"``, ``"high-spin"``, ``"two-point"`` or ``"exact"`` (Kalker's exact
+        theory; adds ``residual``, ``grid`` and the solver's diagnostics).
     freq_hz
         Frequency at which the law is linearised (Hz, > 0); matters for transient creep.
 
@@ -249,6 +257,23 @@ def creep(
     return _wrap(
         _native.creep(model, float(freq_hz), deck=_deck_arg(deck), preset=preset, set=set)
     )
+
+
+def rolling_contact(
+    *, deck: DeckLike = None, preset: Optional[str] = None, set: SetLike = None
+) -> Result:
+    """The exact rolling-contact solution of the deck's single contact
+    (``wheelrail rolling-contact --json``, ``docs/model/exact_law.md`` section 6).
+
+    Keys: ``patch`` (``a_m``, ``b_m``, ``g``, ``c_m``, ``p0_pa``, ``load_n``),
+    ``creepages``, ``friction``, ``speed_m_s``, ``kalker`` (``source``, ``c11`` ...
+    ``c33``), ``qx0_n``, ``qy0_n``, ``mz0_nm``, ``w0_w``, ``jacobian`` (3 x 4: rows Qx,
+    Qy, Mz; columns xi_x, xi_y, xi_s (1/m), P (N)), ``diagnostics`` (``residual``,
+    ``grid``, stick/slip cell counts...), and ``cells`` (per cell, index i*ny + j:
+    ``x_m``, ``y_m``, ``pressure_pa``, ``traction_x_pa``, ``traction_y_pa``, ``slip_x``,
+    ``slip_y``, ``state`` = "exterior" / "stick" / "slip").
+    """
+    return _wrap(_native.rolling_contact(deck=_deck_arg(deck), preset=preset, set=set))
 
 
 def response(

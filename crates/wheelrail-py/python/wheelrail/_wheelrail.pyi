@@ -101,6 +101,7 @@ def creep(
     preset: Optional[str] = None,
     set: _Set = None,
 ) -> dict[str, Any]: ...
+def rolling_contact(*, deck: _Deck = None, preset: Optional[str] = None, set: _Set = None) -> dict[str, Any]: ...
 def response(
     model: str = "high-spin",
     freq_hz: _Freq = None,
