@@ -334,3 +334,84 @@ fn solver_failure_is_the_typed_contact_error_with_advice() {
         "{text}"
     );
 }
+
+/// F̂/F0 of one brush strip of half-length `l_m` in full stick, marched in time: the bristle
+/// deflection u(s, t) (s from the leading edge) is transported at V with the source V ξ(t),
+/// u(0, t) = 0 (the brush model's kinematics, contact.md §3.5), by exact transport along
+/// the characteristics (Courant number 1) with the source integrated by the midpoint rule,
+/// N cells; the force ∫u ds by the trapezoidal rule; ξ(t) = cos ωt. After one transit the
+/// force is a pure sinusoid; its complex amplitude is fitted by least squares over the next
+/// transits and at least three periods, and divided by the steady force 2ξℓ².
+fn marched_strip(l_m: f64, speed_m_s: f64, omega: f64, n: usize) -> Complex64 {
+    let ds = 2.0 * l_m / n as f64;
+    let dt = ds / speed_m_s;
+    let mut u = vec![0.0; n + 1];
+    let transit = n;
+    let period_steps = (2.0 * std::f64::consts::PI / omega / dt).ceil() as usize;
+    let fit_steps = (3 * period_steps).max(2 * transit);
+    let (mut scc, mut sss, mut scs, mut sfc, mut sfs) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for step in 0..(transit + 1 + fit_steps) {
+        let t_mid = (step as f64 + 0.5) * dt;
+        let src = speed_m_s * dt * (omega * t_mid).cos();
+        for j in (1..=n).rev() {
+            u[j] = u[j - 1] + src;
+        }
+        u[0] = 0.0;
+        if step > transit {
+            let t = (step as f64 + 1.0) * dt;
+            let f = ds * (u.iter().sum::<f64>() - 0.5 * (u[0] + u[n]));
+            let (c, s) = ((omega * t).cos(), (omega * t).sin());
+            scc += c * c;
+            sss += s * s;
+            scs += c * s;
+            sfc += f * c;
+            sfs += f * s;
+        }
+    }
+    // F(t) = A cos ωt + B sin ωt = Re((A − iB) e^{iωt})
+    let det = scc * sss - scs * scs;
+    let a = (sfc * sss - sfs * scs) / det;
+    let b = (sfs * scc - sfc * scs) / det;
+    Complex64::new(a, -b) / (2.0 * l_m * l_m)
+}
+
+#[test]
+fn brush_factors_are_the_full_stick_limit_of_a_marched_brush() {
+    // exact_law.md §3.4: the brush factors are the full-stick harmonic response of the
+    // brush (Kalker's simplified) model. One strip marched in time reproduces the strip
+    // function R0(z) = 2(z − 1 + e^{−z})/z², z = 2ikℓ (contact.md §3.5), within 1e-3 at
+    // kℓ = 0.3, 1, 2.5 (200 cells: O(1/N²) ≈ 1e-4); the ellipse average of marched strips,
+    // ℓ = a sin θ weighted by sin θ dθ and by the steady strip force ∝ ℓ² (48-point midpoint
+    // rule in θ), reproduces the core's R_A(κ) at κ = 0.5 and 1.5 within 1e-3.
+    let v = 27.8;
+    let r0 = |z: Complex64| 2.0 * (z - 1.0 + (-z).exp()) / (z * z);
+    for kl in [0.3, 1.0, 2.5] {
+        let l = 3e-3;
+        let omega = kl * v / l;
+        let m = marched_strip(l, v, omega, 200);
+        let want = r0(Complex64::new(0.0, 2.0 * kl));
+        assert!(
+            (m - want).norm() < 1e-3,
+            "kℓ = {kl}: marched {m} vs R0 {want}"
+        );
+    }
+    let a = 3e-3;
+    for kappa in [0.5, 1.5] {
+        let omega = kappa * v / a;
+        let nth = 48;
+        let (mut num, mut den) = (Complex64::new(0.0, 0.0), 0.0);
+        for i in 0..nth {
+            let th = (i as f64 + 0.5) * std::f64::consts::FRAC_PI_2 / nth as f64;
+            let s = th.sin();
+            let w = s * s * s;
+            num += w * marched_strip(a * s, v, omega, 120);
+            den += w;
+        }
+        let ra = num / den;
+        let (want, _) = transient_factors(&Transient::Brush, kappa).unwrap();
+        assert!(
+            (ra - want).norm() < 1e-3,
+            "κ = {kappa}: marched {ra} vs R_A {want}"
+        );
+    }
+}
