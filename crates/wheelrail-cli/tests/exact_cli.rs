@@ -2,6 +2,8 @@
 //! `creep --model exact`, `contact --set contact.kalker=solver`, `rolling-contact`,
 //! `response --model exact`, and the deck's ranges for the new keys.
 
+#![allow(clippy::float_cmp)] // counts and bit-identical steady states are compared exactly
+
 use std::process::Command;
 
 fn run(args: &[&str]) -> std::process::Output {

@@ -5,6 +5,8 @@
 //! differences on rebuilt grids, the brush factors, reciprocity and passivity.
 // Matrix code reads best with explicit indices.
 #![allow(clippy::needless_range_loop)]
+// the cached and the direct coefficients are the same numbers, bit for bit
+#![allow(clippy::float_cmp)]
 
 use num_complex::Complex64;
 use wheelrail::case::{ContactModel, SinglePointCase, SteadyContact};

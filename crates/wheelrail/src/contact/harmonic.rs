@@ -199,13 +199,16 @@ impl HarmonicTable {
 
 type Slot = Arc<OnceLock<std::result::Result<Arc<HarmonicTable>, Error>>>;
 
+/// The process-wide cache of tables by (g bits, ν bits, cells).
+type Cache = OnceLock<Mutex<HashMap<(u64, u64, usize), Slot>>>;
+
 /// The table of (g, ν) on `cells` cells, built on first use and shared within the process
 /// (concurrent callers of the same key wait for one build; other keys build in parallel).
 ///
 /// # Errors
 /// As [`HarmonicTable::build`] (a failed build is remembered and returned again).
 pub fn table(g: f64, poisson_ratio: f64, cells: usize) -> Result<Arc<HarmonicTable>> {
-    static CACHE: OnceLock<Mutex<HashMap<(u64, u64, usize), Slot>>> = OnceLock::new();
+    static CACHE: Cache = OnceLock::new();
     let key = (g.to_bits(), poisson_ratio.to_bits(), cells);
     let slot = {
         let mut map = CACHE

@@ -31,6 +31,9 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::sync::{Arc, Mutex, OnceLock};
 
+/// The process-wide cache of the solver's coefficients by (g bits, ν bits, cells).
+type SolverCache = OnceLock<Mutex<HashMap<(u64, u64, usize), Arc<OnceLock<KalkerCoefficients>>>>>;
+
 /// Poisson-ratio nodes of the table.
 const NU_NODES: [f64; 3] = [0.0, 0.25, 0.5];
 
@@ -281,9 +284,7 @@ impl KalkerCoefficients {
             });
         }
         let key = (g.to_bits(), poisson_ratio.to_bits(), cells);
-        static CACHE: OnceLock<
-            Mutex<HashMap<(u64, u64, usize), Arc<OnceLock<KalkerCoefficients>>>>,
-        > = OnceLock::new();
+        static CACHE: SolverCache = OnceLock::new();
         let slot = {
             let mut map = CACHE
                 .get_or_init(|| Mutex::new(HashMap::new()))

@@ -63,9 +63,9 @@ pub fn figures(
     });
     // Fig 7a, exact law, coarser K grid
     let mut kc: Vec<f64> = ks.iter().step_by(EXACT_K_STRIDE).copied().collect();
-    if let (Some(last), Some(end)) = (kc.last().copied(), ks.last().copied()) {
-        if last != end {
-            kc.push(end);
+    if let Some(end) = ks.last() {
+        if (ks.len() - 1) % EXACT_K_STRIDE != 0 {
+            kc.push(*end);
         }
     }
     let z = wheelrail::study::growth_map(model, ContactModel::Exact, &kc, rail)?;
