@@ -28,6 +28,7 @@ pub mod claim;
 mod ctx;
 mod fmt;
 mod group_contact;
+mod group_exact;
 mod group_internal;
 mod group_issue11;
 mod group_track;
@@ -101,10 +102,11 @@ pub fn claims() -> impl Iterator<Item = &'static Claim> {
 
 /// The records of the extensions beyond Part 2's model, evaluated beside Part 2's claims and
 /// listed after them in the report (issue 11: M23 — C23 with the moving load; S1, S2 — the
-/// growth band on discrete supports against the spacing and the speed). They are not among
-/// [`claims`], whose list is Part 2's (C1–C45, T1–T22), unchanged.
+/// growth band on discrete supports against the spacing and the speed; issue 12: X1, X2 —
+/// the exact contact law and Kalker's non-steady factors against Part 2's laws). They are
+/// not among [`claims`], whose list is Part 2's (C1–C45, T1–T22), unchanged.
 pub fn extension_claims() -> impl Iterator<Item = &'static Claim> {
-    group_issue11::CLAIMS.iter()
+    group_issue11::CLAIMS.iter().chain(group_exact::CLAIMS)
 }
 
 /// Evaluate the [`extension_claims`], in order, with `ctx` (its caches are reused).

@@ -1,4 +1,5 @@
-//! The records beyond Part 2's model (`wheelrail_checks::extension_claims()`, issue 11):
+//! The records beyond Part 2's model (`wheelrail_checks::extension_claims()`, issues 11
+//! and 12):
 //! each one's status is pinned, with its diagnosed behaviour (a deviation) or its facts (a
 //! pass) asserted from the criteria written once in the record, and the texts one line.
 
@@ -25,6 +26,8 @@ fn statuses_and_behaviour_are_pinned() {
         ("M23", Status::KnownDeviation),
         ("S1", Status::KnownDeviation),
         ("S2", Status::Pass),
+        ("X1", Status::Pass),
+        ("X2", Status::Pass),
     ];
     let ids: Vec<&str> = extension_claims().map(|c| c.id).collect();
     assert_eq!(ids, want.iter().map(|w| w.0).collect::<Vec<_>>());
@@ -51,5 +54,23 @@ fn statuses_and_behaviour_are_pinned() {
             "{id}: {:?}",
             c.numbers
         );
+    }
+}
+
+/// Issue 12's records (X1, X2: the exact contact law and Kalker's non-steady factors against
+/// Part 2's laws, `docs/model/exact_law.md` §8) report the agreement for all four creepage
+/// signs and are not among the 67 records of Part 2.
+#[test]
+fn exact_law_records_cover_the_four_signs() {
+    for id in ["X1", "X2"] {
+        let c = all().iter().find(|c| c.id == id).expect(id);
+        assert!(!wheelrail_checks::claims().any(|x| x.id == id));
+        for k in ["(+,−)", "(+,+)", "(−,−)", "(−,+)"] {
+            let key = format!(
+                "agree_{}_{k}",
+                if id == "X1" { "high_spin" } else { "kalker" }
+            );
+            assert!(c.number(&key).is_some(), "{id}: {key}");
+        }
     }
 }

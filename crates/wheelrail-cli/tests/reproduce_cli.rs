@@ -45,6 +45,10 @@ fn reproduce_writes_every_figure_and_the_report() {
         "discrete_b",
         "discrete_c",
         "discrete_d",
+        // issue 12: the exact contact law
+        "exact_fig2",
+        "exact_fig7a",
+        "exact_patch",
     ];
     let html = std::fs::read_to_string(dir.join("index.html")).expect("report");
     // issue 11: each discrete-support figure's caption carries its finding

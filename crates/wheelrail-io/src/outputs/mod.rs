@@ -8,6 +8,7 @@ pub mod positions;
 pub mod quantity;
 pub mod receptance;
 pub mod response;
+pub mod rolling_contact;
 pub mod stability;
 pub mod stream;
 pub mod wear;

@@ -27,8 +27,10 @@ pub struct ClaimRow {
 }
 
 /// The acceptance checks, evaluated now from the claim records of `wheelrail-checks`: Part
-/// 2's (C1–C45, T1–T22), then the records of the extensions (M23, S1, S2; issue 11).
+/// 2's (C1–C45, T1–T22), then the records of the extensions (issues 11 and 12).
 pub fn checks() -> Vec<ClaimRow> {
+    // the 67 claims of Part 2, then the extension rows of issues 11 (M23, S1, S2) and 12
+    // (X1, X2: the exact law)
     let ctx = wheelrail_checks::Ctx::new();
     let mut all = wheelrail_checks::evaluate_with(&ctx);
     all.extend(wheelrail_checks::evaluate_extensions(&ctx));
