@@ -25,7 +25,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("pass_1s");
     g.sample_size(10);
     for (name, law) in [
-        ("full_slip", LawKind::FullSlip { rays: 24 }),
+        ("full_slip", LawKind::FullSlip { tabulated: true }),
         ("fastsim_50x50", LawKind::Fastsim { nx: 50, ny: 50 }),
     ] {
         let pass = Pass::new(

@@ -28,7 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 m.operating.creepage_longitudinal = xi;
                 m.operating.creepage_lateral = -xi;
                 let mut o = RollSlipOptions::default();
-                o.pass.law = LawKind::FullSlip { rays: 24 };
+                o.pass.law = LawKind::FullSlip { tabulated: true };
                 o.pass.friction = fr;
                 o.pass.duration_s = 0.2;
                 let r = roll_slip(&m, &fit, &o)?;

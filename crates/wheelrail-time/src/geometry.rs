@@ -123,16 +123,17 @@ impl Contact {
     }
 
     /// Exact kinematics for rail displacement u = (w2, w3, φ) and ripple (Δ, ψ) (§3.2).
-    /// The ripple moves the profile-circle centre by s = Δ n̂(α) + ρ[sin ψ t̂(α) −
-    /// (1 − cos ψ) n̂(α)] in the rail's frame, which the rail carries (translation and
-    /// rotation φ).
+    /// The ripple moves the profile-circle centre by s = Δ n̂(α) + ρ[sin ψ t̂(α) +
+    /// (1 − cos ψ) n̂(α)] in the rail's frame (a rigid rotation ψ about C, review D3), which
+    /// the rail carries (translation and rotation φ).
     pub fn kinematics(&self, u: [f64; 3], delta_ripple_m: f64, psi_rad: f64) -> Kinematics {
         let (sa, ca) = self.alpha_rad.sin_cos();
         let rho = self.rho_m;
         let d = self.centre_distance_m;
         let (sp, cp) = psi_rad.sin_cos();
-        let sy = delta_ripple_m * sa + rho * (sp * ca - (1.0 - cp) * sa);
-        let sz = delta_ripple_m * ca + rho * (-sp * sa - (1.0 - cp) * ca);
+        // n̂(α) = (sin α, cos α), t̂(α) = (cos α, −sin α) in (y, z_up)
+        let sy = delta_ripple_m * sa + rho * (sp * ca + (1.0 - cp) * sa);
+        let sz = delta_ripple_m * ca + rho * (-sp * sa + (1.0 - cp) * ca);
         // ∂(rail-carried centre)/∂φ in (y, z_up): (−ρ + s_z, −s_y).
         let dphi = [-rho + sz, -sy];
         let dvy = u[0] + u[2] * dphi[0] + sy;
@@ -172,10 +173,30 @@ impl Contact {
         }
     }
 
-    /// ∂δ/∂(Δ, ψ) at the kinematics `kin` (for the ripple's power, §4.3).
-    pub fn d_delta_d_ripple(&self, kin: &Kinematics, psi_rad: f64) -> [f64; 2] {
-        let th = kin.a_rad - self.alpha_rad;
-        [th.cos(), self.rho_m * (th - psi_rad).sin()]
+    /// ∂δ/∂(Δ, ψ) at the kinematics `kin` and rail roll φ (for the ripple's power, §4.3):
+    /// n̂(a)·(I + φJ) ∂s/∂(Δ, ψ), J(s_y, s_z) = (s_z, −s_y) the rail-carried rotation,
+    /// ∂s/∂Δ = n̂(α), ∂s/∂ψ = ρ[cos ψ t̂(α) + sin ψ n̂(α)].
+    pub fn d_delta_d_ripple(&self, kin: &Kinematics, phi_rad: f64, psi_rad: f64) -> [f64; 2] {
+        let (sa, ca) = self.alpha_rad.sin_cos();
+        let (sp, cp) = psi_rad.sin_cos();
+        let (s, c) = kin.a_rad.sin_cos();
+        let n_alpha = [sa, ca];
+        let t_alpha = [ca, -sa];
+        let ds_dpsi = [
+            self.rho_m * (cp * t_alpha[0] + sp * n_alpha[0]),
+            self.rho_m * (cp * t_alpha[1] + sp * n_alpha[1]),
+        ];
+        let carried = |d: [f64; 2]| [d[0] + phi_rad * d[1], d[1] - phi_rad * d[0]];
+        let (a, b) = (carried(n_alpha), carried(ds_dpsi));
+        [s * a[0] + c * a[1], s * b[0] + c * b[1]]
+    }
+
+    /// Lateral position of the contact on the rail head *material*, from the steady contact
+    /// (m): ρ(a − α − φ + ψ), the arc on the profile between the steady point and the
+    /// material point now in contact (time_domain.md §8.1, review D17): the profile turns
+    /// with the rail's roll φ and with the ripple's rotation ψ about C.
+    pub fn material_offset_m(&self, kin: &Kinematics, phi_rad: f64, psi_rad: f64) -> f64 {
+        self.rho_m * (kin.a_rad - self.alpha_rad - phi_rad + psi_rad)
     }
 
     /// Creepages (ξx, ξy, ξs) and their derivatives ∂/∂θ_n (ξx, ξs) and ∂ξy/∂u̇ (§3.3),
@@ -209,6 +230,24 @@ impl Contact {
         [t, n, t * kin.point_m[1] + n * kin.point_m[0]]
     }
 
+    /// The geometric term of the power identity (time_domain.md §4.3, review D7): with the
+    /// loads of §3.4 and the creepages of §3.3 the Q_y parts cancel exactly (the rail's
+    /// power from Q_y is −Q_y v_t), and the small-angle carriage of the centre leaves
+    /// P_drive − (W + P_rail + dU_H/dt) = −P φ φ̇ (cos a ∂c_y/∂φ − sin a ∂c_z/∂φ)
+    /// = P φ φ̇ (ρ cos a − n̂(a)·s) (W), s the ripple's centre shift, for rail roll φ = u[2]
+    /// and roll rate φ̇ = u̇[2].
+    pub fn geometric_power(
+        &self,
+        kin: &Kinematics,
+        p_n: f64,
+        u: [f64; 3],
+        rail_velocity: [f64; 3],
+    ) -> f64 {
+        let (s, c) = kin.a_rad.sin_cos();
+        let [dy, dz] = kin.d_point_dphi;
+        -p_n * u[2] * rail_velocity[2] * (c * dy - s * dz)
+    }
+
     /// Semi-axes (a, b) at load P (N) by Hertz scaling (§3.1).
     pub fn semi_axes(&self, p_n: f64) -> (f64, f64) {
         let s = (p_n / self.load_n).cbrt();
@@ -232,6 +271,72 @@ pub struct Creep {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ripple_rotation_moves_the_centre_towards_the_contact() {
+        // review D3: exact δ − δ0 from ψ alone, the reviewer's independent values (K = 51,
+        // undeformed reference), to 1e-6 relative.
+        let c = Contact::new(&Model::reference(), CentreDistance::Undeformed).unwrap();
+        for (psi, want) in [
+            (1e-3, 5.861265e-6),
+            (3.27e-4, 6.270958e-7),
+            (1e-2, 5.532276e-4),
+        ] {
+            let k = c.kinematics([0.0; 3], 0.0, psi);
+            let got = k.delta_m - c.delta0_m;
+            assert!(
+                (got / want - 1.0).abs() < 1e-6,
+                "ψ = {psi}: {got} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn power_identity_holds_with_the_geometric_terms() {
+        // time_domain.md §4.3 (review D7): at random states, −Q_y v_t + P ṙ_rough − F·u̇ −
+        // P δ̇ (δ̇ by central differences of the exact kinematics along the motion) equals
+        // the geometric power, to 1e-7 of P|δ̇| + |F·u̇|.
+        let c = Contact::new(&Model::reference(), CentreDistance::Undeformed).unwrap();
+        let mut rng = crate::roughness::SplitMix64(3);
+        let mut r = |s: f64| s * (2.0 * rng.next_f64() - 1.0);
+        for _ in 0..200 {
+            let u = [r(2e-4), r(2e-4), r(2e-3)];
+            let ud = [r(0.05), r(0.05), r(0.5)];
+            let (d, psi) = (r(2e-5), r(3e-3));
+            let (dd, dpsi) = (r(0.5), r(50.0));
+            let qy = r(2e4);
+            let kin = c.kinematics(u, d, psi);
+            let (p, _) = c.normal_force(kin.delta_m);
+            let vt = c.creepages(&kin, ud).tangential_velocity_m_s;
+            let f = c.rail_loads(p, qy, &kin);
+            let fu = f[0] * ud[0] + f[1] * ud[1] + f[2] * ud[2];
+            let g = c.d_delta_d_ripple(&kin, u[2], psi);
+            let rdot = g[0] * dd + g[1] * dpsi;
+            // five-point central differences (error O(ε⁴)): δ turns fast with ψ (ρ ≫ d), so
+            // the three-point rule's ε² f‴ is 1e-3 at ε = 1e-5; roundoff ≈ 1e-16 d/ε.
+            let eps = 1e-6;
+            let d5 = |f: &dyn Fn(f64) -> f64| {
+                (8.0 * (f(eps) - f(-eps)) - (f(2.0 * eps) - f(-2.0 * eps))) / (12.0 * eps)
+            };
+            let ddelta = d5(&|e: f64| {
+                let uu = [0, 1, 2].map(|i| u[i] + e * ud[i]);
+                c.kinematics(uu, d + e * dd, psi + e * dpsi).delta_m
+            });
+            // the ripple rate alone, also by differences: checks d_delta_d_ripple
+            let rd = d5(&|e: f64| c.kinematics(u, d + e * dd, psi + e * dpsi).delta_m);
+            assert!(
+                (rd - rdot).abs() <= 1e-7 * rd.abs().max(1e-9),
+                "{rd} vs {rdot}"
+            );
+            let res = -qy * vt + p * rdot - fu - p * ddelta;
+            let geo = c.geometric_power(&kin, p, u, ud);
+            let scale = (p * ddelta).abs() + fu.abs();
+            assert!(
+                (res - geo).abs() <= 1e-7 * scale,
+                "{res} vs {geo} (scale {scale})"
+            );
+        }
+    }
 
     #[test]
     fn linearisation_is_coupling_md_rows_3_and_4() {

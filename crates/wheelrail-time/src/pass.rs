@@ -55,7 +55,7 @@ pub struct PassOptions {
 impl Default for PassOptions {
     fn default() -> Self {
         PassOptions {
-            law: LawKind::FullSlip { rays: 24 },
+            law: LawKind::FullSlip { tabulated: true },
             friction: None,
             step_s: 1e-5,
             duration_s: 1.0,
@@ -102,8 +102,13 @@ pub struct History {
     pub phi_rad: Vec<f64>,
     /// Lateral migration ρθ across the wheel tread (m).
     pub r_theta_m: Vec<f64>,
-    /// Frictional (interface) power W (W).
+    /// Lateral position of the contact on the rail-head material from the steady contact,
+    /// ρ(a − α − φ + ψ) (m) (time_domain.md §8.1): where the wear goes.
+    pub wear_offset_m: Vec<f64>,
+    /// Interface power W = −V(Q·ξ + M_z ξs) (W) (time_domain.md §3.5 e).
     pub w_w: Vec<f64>,
+    /// Slip dissipation W_slip (W), the power that drives wear (time_domain.md §3.5 e).
+    pub w_slip_w: Vec<f64>,
 }
 
 /// Energy bookkeeping over the run (J), trapezoid in time (time_domain.md §4.3).
@@ -122,12 +127,22 @@ pub struct Energy {
     pub kick_j: f64,
     /// Hertz energy change U_H(end) − U_H(start).
     pub hertz_change_j: f64,
+    /// Work of the geometric terms of the power identity (time_domain.md §4.3, review D7):
+    /// ∫P φ φ̇ (ρ cos a − n̂(a)·s) dt.
+    pub geometric_j: f64,
+    /// Slip dissipation ∫W_slip dt (J) (time_domain.md §3.5 e).
+    pub slip_j: f64,
 }
 
 impl Energy {
-    /// drive + kick − friction − rail − ΔU_H (J); zero up to the discretisation.
+    /// drive + kick − friction − rail − ΔU_H − geometric (J); zero up to the trapezoid
+    /// error of the sums (time_domain.md §4.3).
     pub fn imbalance_j(&self) -> f64 {
-        self.drive_j + self.kick_j - self.friction_j - self.rail_j - self.hertz_change_j
+        self.drive_j + self.kick_j
+            - self.friction_j
+            - self.rail_j
+            - self.hertz_change_j
+            - self.geometric_j
     }
 }
 
@@ -149,8 +164,12 @@ pub struct Harmonic {
     pub mz_nm: C,
     /// (ρθ)′ (m).
     pub r_theta_m: C,
-    /// W′ (W).
+    /// W′ (W), the interface power (the `response` key).
     pub w_w: C,
+    /// W′_slip (W), the slip dissipation (time_domain.md §3.5 e).
+    pub w_slip_w: C,
+    /// Material offset of the contact ρ(a − α − φ + ψ)′ (m) (time_domain.md §8.1).
+    pub wear_offset_m: C,
     /// w′2, w′3 (m), φ′ (rad).
     pub rail: [C; 3],
 }
@@ -203,8 +222,8 @@ pub struct PassState {
     /// Rail loads f at the last three steps (newest last).
     pub f_hist: [[f64; 3]; 3],
     /// Quantities at the last step for the trapezoid sums: powers (drive, W, rail, kick,
-    /// rail fluctuation).
-    pub powers: [f64; 5],
+    /// rail fluctuation, geometric, slip).
+    pub powers: [f64; 7],
     /// Energy so far.
     pub energy: Energy,
     /// Hertz energy at the start (J).
@@ -213,8 +232,8 @@ pub struct PassState {
     pub hertz_last_j: f64,
     /// History so far.
     pub history: History,
-    /// Harmonic accumulators (P, Qx, Qy, Mz, ρθ, W, w2, w3, φ).
-    pub acc: [C; 9],
+    /// Harmonic accumulators (P, Qx, Qy, Mz, ρθ, W, w2, w3, φ, W_slip, wear offset).
+    pub acc: [C; 11],
     /// Counters: loss-of-contact steps, slip-fraction sum, iteration sum, P min, P max.
     pub stats: [f64; 5],
     /// Rail loads at every step, if kept.
@@ -266,7 +285,6 @@ struct Eval {
     p: f64,
     dp: f64,
     xi: [f64; 3],
-    vt: f64,
     d_xi_theta: [f64; 3],
     d_xi_v: [f64; 3],
     out: CreepOutput,
@@ -401,12 +419,12 @@ impl Pass {
             rail: self.stepper.rest(),
             law: self.steady_state.clone(),
             f_hist: [[0.0; 3]; 3],
-            powers: [w0, w0, 0.0, 0.0, 0.0],
+            powers: [w0, w0, 0.0, 0.0, 0.0, 0.0, self.steady.slip_power_w],
             energy: Energy::default(),
             hertz_start_j: hs,
             hertz_last_j: hs,
             history: History::default(),
-            acc: [C::new(0.0, 0.0); 9],
+            acc: [C::new(0.0, 0.0); 11],
             stats: [0.0, 0.0, 0.0, f64::INFINITY, f64::NEG_INFINITY],
             loads: if self.keep_loads {
                 Some(vec![[0.0; 3]])
@@ -435,6 +453,7 @@ impl Pass {
         f: [f64; 3],
         rough: (f64, f64),
         kick: f64,
+        jacobian: bool,
     ) -> Result<Eval> {
         let g = &self.stepper.compliance;
         let gv = &self.stepper.admittance;
@@ -459,7 +478,7 @@ impl Pass {
             load_n: p,
             semi_axes_m: [a, b],
         };
-        let (out, state) = self.law.evaluate(&st.law, &input, self.step_s)?;
+        let (out, state) = self.law.evaluate(&st.law, &input, self.step_s, jacobian)?;
         let mut loads = self.contact.rail_loads(p, out.q[1], &kin);
         loads[0] += kick;
         Ok(Eval {
@@ -467,7 +486,6 @@ impl Pass {
             p,
             dp,
             xi: creep.xi,
-            vt: creep.tangential_velocity_m_s,
             d_xi_theta: creep.d_theta_n,
             d_xi_v: creep.d_velocity,
             out,
@@ -547,23 +565,14 @@ impl Pass {
         let p0 = self.contact.load_n;
         let tol = self.options.tolerance * p0;
         let end = (st.step + n).min(self.steps);
+        // FASTSIM: chord iteration (the Jacobian of the first iteration of a step is reused,
+        // time_domain.md §3.5 c); the other laws: Newton.
+        let chord = matches!(self.options.law, LawKind::Fastsim { .. });
         while st.step < end {
             let k = st.step;
             let t1 = (k + 1) as f64 * h;
             let x1 = self.options.start_x_m + v * t1;
-            let mut rs = self.roughness.at(x1);
-            let fade = self.options.fade_in_m;
-            if fade > 0.0 {
-                let s = x1 - self.options.start_x_m;
-                if s < fade {
-                    let u = PI * s / fade;
-                    let (e, de) = (0.5 * (1.0 - u.cos()), 0.5 * PI / fade * u.sin());
-                    rs.d_displacement = e * rs.d_displacement + de * rs.displacement_m;
-                    rs.d_rotation_per_m = e * rs.d_rotation_per_m + de * rs.rotation_rad;
-                    rs.displacement_m *= e;
-                    rs.rotation_rad *= e;
-                }
-            }
+            let rs = self.roughness_at(x1);
             let kick = self.kick_at(t1);
             let f_n = st.f_hist[2];
             let free = self.stepper.free(&st.rail, f_n);
@@ -574,8 +583,17 @@ impl Pass {
                 f_n
             };
             let mut it = 0;
+            let mut jr = [[0.0; 3]; 3];
             let e = loop {
-                let e = self.eval(st, &free, f, (rs.displacement_m, rs.rotation_rad), kick)?;
+                let want_jac = !chord || it == 0;
+                let e = self.eval(
+                    st,
+                    &free,
+                    f,
+                    (rs.displacement_m, rs.rotation_rad),
+                    kick,
+                    want_jac,
+                )?;
                 let r = [0, 1, 2].map(|i| f[i] - (e.loads[i] - self.f0[i]));
                 let scale = [1.0, 1.0, 1.0 / self.contact.rho_m];
                 let rn = (0..3).map(|i| (r[i] * scale[i]).abs()).fold(0.0, f64::max);
@@ -590,7 +608,9 @@ impl Pass {
                         residual_n: rn,
                     });
                 }
-                let jr = self.jacobian(&e);
+                if want_jac {
+                    jr = self.jacobian(&e);
+                }
                 let d = solve3(jr, r).ok_or(Error::NoConvergence {
                     time_s: t1,
                     iterations: it,
@@ -600,6 +620,7 @@ impl Pass {
                     f[i] -= d[i];
                 }
             };
+            let pgeo = self.contact.geometric_power(&e.kin, e.p, e.u, e.v);
             // Commit.
             self.stepper.commit(&mut st.rail, f_n, f);
             st.law = e.state;
@@ -608,7 +629,8 @@ impl Pass {
             // Energy (§4.3), trapezoid.
             let q = e.out.q;
             let xi0y = self.contact.creepage0[1];
-            let dd = self.contact.d_delta_d_ripple(&e.kin, rs.rotation_rad);
+            let phi = e.u[2];
+            let dd = self.contact.d_delta_d_ripple(&e.kin, phi, rs.rotation_rad);
             let rdot = v * (dd[0] * rs.d_displacement + dd[1] * rs.d_rotation_per_m);
             let drive = -v * (q[0] * e.xi[0] + q[1] * xi0y + q[2] * e.xi[2]) + e.p * rdot;
             let w = self.interface_power(&q, &e.xi);
@@ -616,17 +638,21 @@ impl Pass {
             let prail = ftot[0] * e.v[0] + ftot[1] * e.v[1] + ftot[2] * e.v[2];
             let pkick = kick * e.v[0];
             let pfl = f[0] * e.v[0] + f[1] * e.v[1] + f[2] * e.v[2];
-            let new = [drive, w, prail, pkick, pfl];
-            st.energy.drive_j += 0.5 * h * (st.powers[0] + new[0]);
-            st.energy.friction_j += 0.5 * h * (st.powers[1] + new[1]);
-            st.energy.rail_j += 0.5 * h * (st.powers[2] + new[2]);
-            st.energy.kick_j += 0.5 * h * (st.powers[3] + new[3]);
-            st.energy.rail_fluctuation_j += 0.5 * h * (st.powers[4] + new[4]);
+            let new = [drive, w, prail, pkick, pfl, pgeo, e.out.slip_power_w];
+            let en = &mut st.energy;
+            let old = st.powers;
+            let trap = |a: f64, b: f64| 0.5 * h * (a + b);
+            en.drive_j += trap(old[0], new[0]);
+            en.friction_j += trap(old[1], new[1]);
+            en.rail_j += trap(old[2], new[2]);
+            en.kick_j += trap(old[3], new[3]);
+            en.rail_fluctuation_j += trap(old[4], new[4]);
+            en.geometric_j += trap(old[5], new[5]);
+            en.slip_j += trap(old[6], new[6]);
             st.powers = new;
             let uh = self.contact.hertz_energy_j(e.kin.delta_m);
             st.hertz_last_j = uh;
             st.energy.hertz_change_j = uh - st.hertz_start_j;
-            let _ = e.vt;
             // Statistics.
             if e.p <= 0.0 {
                 st.stats[0] += 1.0;
@@ -639,11 +665,11 @@ impl Pass {
                 l.push(f);
             }
             let r_theta = self.contact.rho_m * e.kin.theta_rad;
+            let offset = self.contact.material_offset_m(&e.kin, phi, rs.rotation_rad);
             // Harmonic: the last `periods` whole periods (§6).
             if let Some((fr, periods, per)) = self.harmonic {
                 let first = self.steps.saturating_sub(periods * per);
                 if st.step > first {
-                    let wgt = 1.0;
                     let ph = C::from_polar(1.0, -2.0 * PI * fr * t1);
                     let s0 = &self.steady.q;
                     let vals = [
@@ -656,9 +682,11 @@ impl Pass {
                         e.u[0],
                         e.u[1],
                         e.u[2],
+                        e.out.slip_power_w,
+                        offset,
                     ];
                     for (a, x) in st.acc.iter_mut().zip(vals) {
-                        *a += ph * (wgt * x);
+                        *a += ph * x;
                     }
                 }
             }
@@ -678,7 +706,9 @@ impl Pass {
                 hs.w3_m.push(e.u[1]);
                 hs.phi_rad.push(e.u[2]);
                 hs.r_theta_m.push(r_theta);
+                hs.wear_offset_m.push(offset);
                 hs.w_w.push(w);
+                hs.w_slip_w.push(e.out.slip_power_w);
             }
             if st.step % 1000 == 0 {
                 if let ControlFlow::Break(()) = progress(st.step as f64 / self.steps as f64) {
@@ -690,6 +720,25 @@ impl Pass {
             }
         }
         Ok(())
+    }
+
+    /// The roughness at rail position x (m), faded in over `fade_in_m` from `start_x_m`
+    /// (raised cosine, time_domain.md §5).
+    fn roughness_at(&self, x1: f64) -> crate::roughness::Sample {
+        let mut rs = self.roughness.at(x1);
+        let fade = self.options.fade_in_m;
+        if fade > 0.0 {
+            let s = x1 - self.options.start_x_m;
+            if s < fade {
+                let u = PI * s.max(0.0) / fade;
+                let (e, de) = (0.5 * (1.0 - u.cos()), 0.5 * PI / fade * u.sin());
+                rs.d_displacement = e * rs.d_displacement + de * rs.displacement_m;
+                rs.d_rotation_per_m = e * rs.d_rotation_per_m + de * rs.rotation_rad;
+                rs.displacement_m *= e;
+                rs.rotation_rad *= e;
+            }
+        }
+        rs
     }
 
     /// Outputs of a finished (or partial) state.
@@ -708,6 +757,8 @@ impl Pass {
                 mz_nm: a[3],
                 r_theta_m: a[4],
                 w_w: a[5],
+                w_slip_w: a[9],
+                wear_offset_m: a[10],
                 rail: [a[6], a[7], a[8]],
             }
         });

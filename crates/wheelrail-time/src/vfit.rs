@@ -265,7 +265,9 @@ pub fn vector_fit(
         b[nrow - 1] = scale * nf as f64;
         let c = lstsq::solve(a, nrow, ns, b)?;
         let dt = c[nb];
-        if dt.abs() < 1e-8 {
+        // The relaxed σ's constant may be small when the starting poles already fit well;
+        // only an exact zero is degenerate (Gustavsen's vectfit3 bound TOLlow = 1e-18).
+        if !(dt.abs() >= 1e-18) {
             return None;
         }
         let cs: Vec<f64> = c[..nb].iter().map(|x| x / dt).collect();

@@ -26,7 +26,7 @@ fn constant_friction_decays_and_falling_friction_is_finite() {
         }),
     ] {
         let mut o = RollSlipOptions::default();
-        o.pass.law = LawKind::FullSlip { rays: 24 };
+        o.pass.law = LawKind::FullSlip { tabulated: true };
         o.pass.friction = friction;
         o.pass.duration_s = 0.2;
         let r = roll_slip(&m, fit(), &o).unwrap();

@@ -130,7 +130,7 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
 fn full_slip_matches_the_linear_loop() {
     let c = Case {
         model: Model::reference(),
-        law: LawKind::FullSlip { rays: 24 },
+        law: LawKind::FullSlip { tabulated: true },
         friction: None,
         reference: ContactModel::HighSpin,
     };

@@ -49,8 +49,8 @@ pub struct Saturation {
     pub epsilon: f64,
 }
 
-/// φ(u) = F_R/(μP u) and its derivative φ′(u) of the SHE law (–).
-fn she_phi(u: f64) -> (f64, f64) {
+/// φ(u) = F_R/(μP u) and its derivative φ′(u) of the SHE law (–) (contact.md §3.3).
+pub fn she_phi(u: f64) -> (f64, f64) {
     if u < 3.0 {
         (1.0 - u / 3.0 + u * u / 27.0, -1.0 / 3.0 + 2.0 * u / 27.0)
     } else {
