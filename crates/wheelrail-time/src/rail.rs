@@ -5,6 +5,7 @@ use std::f64::consts::PI;
 
 use num_complex::Complex64 as C;
 use serde::{Deserialize, Serialize};
+use wheelrail::numerics::laplace_s;
 use wheelrail::track::receptance::Track;
 use wheelrail::Model;
 
@@ -97,7 +98,7 @@ impl RailFit {
         let track = Track::new(model)?;
         let f = log_grid(o.f_lo_hz, o.f_hi_hz, o.points);
         let rec = track.sweep(&f)?;
-        let s: Vec<C> = f.iter().map(|&x| C::new(0.0, 2.0 * PI * x)).collect();
+        let s: Vec<C> = f.iter().map(|&x| laplace_s(x)).collect();
         let h33: Vec<C> = rec.iter().map(|r| r.h33).collect();
         let h22: Vec<C> = rec.iter().map(|r| r.h22).collect();
         let h24: Vec<C> = rec.iter().map(|r| r.h24).collect();
@@ -134,7 +135,7 @@ impl RailFit {
             .chain(rec_mid.iter())
             .filter(|r| r.freq_hz >= o.accuracy_lo_hz && r.freq_hz <= o.accuracy_hi_hz)
         {
-            let sj = C::new(0.0, 2.0 * PI * r.freq_hz);
+            let sj = laplace_s(r.freq_hz);
             let e = |fit: &RationalFit, m: usize, v: C| (fit.eval(m, sj) - v).norm() / v.norm();
             err[0] = err[0].max(e(&lateral, 0, r.h22));
             err[1] = err[1].max(e(&vertical, 0, r.h33));
@@ -174,7 +175,7 @@ impl RailFit {
     /// The fitted H_R at `freq_hz` (Hz): [[H22, 0, H24], [0, H33, 0], [H24, 0, H44]]
     /// (track.md §4 layout).
     pub fn receptance(&self, freq_hz: f64) -> [[C; 3]; 3] {
-        let s = C::new(0.0, 2.0 * PI * freq_hz);
+        let s = laplace_s(freq_hz);
         let z = C::new(0.0, 0.0);
         let (h22, h24, h44) = (
             self.lateral.eval(0, s),

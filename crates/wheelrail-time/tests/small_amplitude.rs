@@ -1,22 +1,33 @@
-//! Small amplitude: the time-domain steady state under a sinusoidal ripple equals the
-//! frequency-domain loop (coupling.md §2, computed with the core's `SinglePoint` in the test)
-//! with the same rail (the causal fit, time_domain.md §2.3), within 1 % and 1°.
+//! Small amplitude (issue 13, review D1): with the causal track deck
+//! (`support.damping = "causal"`, damping.md) the time-domain steady state under a
+//! sinusoidal ripple equals the frequency-domain loop of `wheelrail response --set
+//! support.damping=causal` — the core's `SinglePoint` with the core's `Track` receptance,
+//! not the fit — within 1 % and 1° for each law at 100, 400 and 1000 Hz. The same
+//! harmonics against the *hysteretic* deck's loop are the model difference (time_domain.md
+//! §2.3), reported and bounded separately.
 use std::ops::ControlFlow;
 use std::sync::OnceLock;
 
 use num_complex::Complex64 as C;
 use wheelrail::case::{ContactModel, SinglePointCase};
 use wheelrail::coupling::single_point::Input;
-use wheelrail::params::{Linearisation, Transient};
+use wheelrail::params::{Damping, Linearisation, Transient};
 use wheelrail::Model;
 use wheelrail_time::creep::{Friction, LawKind};
 use wheelrail_time::pass::{Pass, PassOptions};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
 
+/// The reference deck with `support.damping = "causal"`.
+fn causal(mut m: Model) -> Model {
+    m.support.damping = Damping::Causal;
+    m
+}
+
+/// The rail fit of the causal reference track (the contact settings do not enter it).
 fn fit() -> &'static RailFit {
     static F: OnceLock<RailFit> = OnceLock::new();
-    F.get_or_init(|| RailFit::new(&Model::reference(), RailFitOptions::default()).unwrap())
+    F.get_or_init(|| RailFit::new(&causal(Model::reference()), RailFitOptions::default()).unwrap())
 }
 
 struct Case {
@@ -48,10 +59,14 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
     let pass = Pass::new(m, fit(), rough, opts).unwrap();
     let out = pass.run(&mut |_| ControlFlow::Continue(())).unwrap();
     let hm = out.harmonic.unwrap();
-    // Frequency domain with the fitted rail.
+    // Frequency domain: the causal deck's own track receptance (what `response` uses).
     let case = SinglePointCase::new(m, c.reference).unwrap();
     let law = case.law(hm.freq_hz).unwrap();
-    let h = fit().receptance(hm.freq_hz);
+    let h = wheelrail::track::receptance::Track::new(m)
+        .unwrap()
+        .at(hm.freq_hz)
+        .unwrap()
+        .reference_matrix();
     let r = case
         .system()
         .solve(
@@ -64,8 +79,11 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
             }],
         )
         .unwrap()[0];
-    // The same loop with the hysteretic receptance: the causality limit (time_domain.md §2.3).
-    let hys = wheelrail::track::receptance::Track::new(m)
+    // The same loop with the hysteretic deck's receptance: the model difference
+    // (time_domain.md §2.3).
+    let mut mh = m.clone();
+    mh.support.damping = Damping::Hysteretic;
+    let hys = wheelrail::track::receptance::Track::new(&mh)
         .unwrap()
         .at(hm.freq_hz)
         .unwrap()
@@ -93,7 +111,7 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
             c.law,
             100.0 * rel
         );
-        // The causal rail differs from the hysteretic one by its fit error (≤ 9 %).
+        // The causal track differs from the hysteretic one (damping.md; 0.1–7.7 % measured).
         assert!(rel < 0.15, "{name}: {rel}");
     }
     let pairs = [
@@ -129,7 +147,7 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
 #[test]
 fn full_slip_matches_the_linear_loop() {
     let c = Case {
-        model: Model::reference(),
+        model: causal(Model::reference()),
         law: LawKind::FullSlip { tabulated: true },
         friction: None,
         reference: ContactModel::HighSpin,
@@ -148,9 +166,10 @@ fn kalker_lag_matches_the_tangent_low_spin_loop_with_lag() {
         relaxation_length_over_a: l,
     };
     let c = Case {
-        model: m,
+        model: causal(m),
         law: LawKind::KalkerLag {
             relaxation_length_over_a: l,
+            saturation_scaled: false,
         },
         friction: None,
         reference: ContactModel::LowSpin,
@@ -173,7 +192,7 @@ fn fastsim_matches_the_brush_transient_low_spin_loop() {
     m.contact.linearisation = Linearisation::Tangent;
     m.contact.transient = Transient::Brush;
     let c = Case {
-        model: m,
+        model: causal(m),
         law: LawKind::Fastsim { nx: 30, ny: 30 },
         friction: None,
         reference: ContactModel::LowSpin,
