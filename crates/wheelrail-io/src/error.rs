@@ -62,6 +62,20 @@ pub enum Error {
     /// A sweep failed (exit code of the cause: 2 for a bad plan or deck, 1 otherwise).
     #[error(transparent)]
     Sweep(Box<SweepError>),
+    /// A time-domain command failed (issue 13): exit 2 for a parameter out of range (a
+    /// step too large, a wavelength below 2πa, a bad profile, an unknown name), 1 for a
+    /// failed computation (no convergence, an inaccurate or non-passive rail fit).
+    #[error(transparent)]
+    Time(Box<wheelrail_time::Error>),
+}
+
+impl From<wheelrail_time::Error> for Error {
+    fn from(e: wheelrail_time::Error) -> Self {
+        match e {
+            wheelrail_time::Error::Core(c) => Error::Compute(c),
+            e => Error::Time(Box::new(e)),
+        }
+    }
 }
 
 impl From<DeckError> for Error {
@@ -88,6 +102,14 @@ impl Error {
             | Error::Render { .. }
             | Error::Threads { .. } => 1,
             Error::Sweep(e) => e.exit_code(),
+            Error::Time(e) => match **e {
+                wheelrail_time::Error::InvalidParameter { .. }
+                | wheelrail_time::Error::StepTooLarge { .. }
+                | wheelrail_time::Error::WavelengthTooShort { .. }
+                | wheelrail_time::Error::BadProfile { .. }
+                | wheelrail_time::Error::UnknownName { .. } => 2,
+                _ => 1,
+            },
         }
     }
 

@@ -26,6 +26,43 @@ pub struct DeckState {
     pub transient: &'static str,
     /// First-order-lag relaxation length over a (–).
     pub lag_length_over_a: f64,
+    /// The time-domain deck values (`simulate`, issue 13; time_domain.md).
+    pub time: TimeDeck,
+}
+
+/// The deck values of the time-domain commands (issue 13, `docs/model/time_domain.md`):
+/// not part of the frequency-domain model, so they live beside it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeDeck {
+    /// Ripple wavelength λ (m): the sinusoidal ripple of `simulate` has frequency V/λ
+    /// (time_domain.md §5).
+    pub ripple_wavelength_m: f64,
+    /// Raised-cosine fade-in of the ripple, in periods (time_domain.md §5).
+    pub ripple_ramp_periods: f64,
+    /// Requested time step h (s); the ripple period is divided into whole steps no longer
+    /// than this (time_domain.md §4.2, §6).
+    pub step_s: f64,
+    /// Simulated duration (s).
+    pub duration_s: f64,
+    /// Highest frequency the step must resolve (Hz): h ≤ 1/(20 f) (time_domain.md §4.2).
+    pub resolve_hz: f64,
+    /// Write every n-th step to the history CSV (–).
+    pub record_every: usize,
+}
+
+impl TimeDeck {
+    /// The defaults: λ = 50 mm (556 Hz at 27.8 m/s), 5 ramp periods, h = 10 µs, 0.3 s,
+    /// 5 kHz resolved, every step recorded.
+    pub fn reference() -> Self {
+        TimeDeck {
+            ripple_wavelength_m: 0.05,
+            ripple_ramp_periods: 5.0,
+            step_s: 1e-5,
+            duration_s: 0.3,
+            resolve_hz: 5000.0,
+            record_every: 1,
+        }
+    }
 }
 
 impl DeckState {
@@ -46,6 +83,7 @@ impl DeckState {
             web_stiffness_factor,
             transient: "brush",
             lag_length_over_a: 3.0 * std::f64::consts::PI / 16.0,
+            time: TimeDeck::reference(),
         }
     }
 
@@ -392,6 +430,21 @@ static PARAMS: &[Param] = &[
         doc: "grid spacing",
         get: |st| Value::Str(match st.model.frequency.spacing { Spacing::Log => "log", Spacing::Linear => "linear" }.into()),
         set: |st, v| st.model.frequency.spacing = if s(v) == "linear" { Spacing::Linear } else { Spacing::Log } },
+    // ---- time domain (issue 13, docs/model/time_domain.md): `wheelrail simulate`
+    float_param!("ripple.wavelength_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(10.0) }, "m",
+        "ripple wavelength lambda of the time-domain commands (frequency V/lambda; at least 2 pi a, time_domain.md 5)", |st| st.time.ripple_wavelength_m),
+    float_param!("ripple.ramp_periods", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(1000.0) }, "-",
+        "raised-cosine fade-in of the ripple in the time domain, in periods (time_domain.md 5)", |st| st.time.ripple_ramp_periods),
+    float_param!("simulate.step_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e-3) }, "s",
+        "largest time step; a ripple period is divided into whole steps (time_domain.md 4.2, 6)", |st| st.time.step_s),
+    float_param!("simulate.duration_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(100.0) }, "s",
+        "simulated time (--duration-s overrides)", |st| st.time.duration_s),
+    float_param!("simulate.resolve_hz", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e6) }, "Hz",
+        "highest frequency the step resolves: step_s <= 1/(20 f) (time_domain.md 4.2)", |st| st.time.resolve_hz),
+    Param { key: "simulate.record_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "write every n-th step to the history CSV",
+        get: |st| Value::Int(st.time.record_every as i64),
+        set: |st, v| st.time.record_every = match v { Value::Int(i) => *i as usize, _ => 1 } },
 ];
 
 /// Former names of keys, accepted wherever a key is (decks, `--set`, `--vary`, Python):

@@ -6,6 +6,7 @@ pub mod deck;
 pub mod receptance;
 pub mod reproduce;
 pub mod response;
+pub mod simulate;
 pub mod stability;
 pub mod sweep;
 pub mod wear_modes;

@@ -7,6 +7,7 @@ pub mod creep;
 pub mod quantity;
 pub mod receptance;
 pub mod response;
+pub mod simulate;
 pub mod stability;
 pub mod wear;
 

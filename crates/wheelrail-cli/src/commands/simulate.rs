@@ -1,0 +1,99 @@
+//! `wheelrail simulate`: one nonlinear wheel pass in the time domain over the deck's
+//! sinusoidal ripple (`ripple.displacement_m`, `ripple.rotation_rad`, `ripple.wavelength_m`;
+//! issue 13, `docs/model/time_domain.md`).
+
+use std::ops::ControlFlow;
+
+use wheelrail_io::outputs::simulate::{prepare, simulate_json, MODELS};
+
+use crate::output::outln;
+use crate::{CliError, DeckArgs};
+
+/// Time-domain pass over the deck's ripple: harmonic at V/λ, summary, histories.
+#[derive(clap::Args, Debug)]
+pub struct SimulateCmd {
+    /// Creep law in time (time_domain.md §3.5).
+    #[arg(long, default_value = "full-slip", value_parser = MODELS.to_vec())]
+    model: String,
+    /// Simulated time (s); default the deck's `simulate.duration_s`.
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    duration_s: Option<f64>,
+    /// Print JSON (harmonic with the keys of `response`, summary, energy).
+    #[arg(long)]
+    json: bool,
+    /// Stream the time histories to this CSV (appears atomically when complete).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<std::path::PathBuf>,
+}
+
+impl SimulateCmd {
+    /// Run.
+    pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
+        let deck = super::load_deck(args)?;
+        let model = deck.validate()?;
+        let sim = prepare(&deck, &model, &self.model, self.duration_s)?;
+        let bar = progress_bar();
+        let mut progress = |frac: f64| {
+            if let Some(b) = &bar {
+                b.set_position((frac * 1000.0) as u64);
+            }
+            ControlFlow::Continue(())
+        };
+        let out = sim.run(self.csv.as_deref(), &mut progress);
+        if let Some(b) = &bar {
+            b.finish_and_clear();
+        }
+        let out = out?;
+        if self.json {
+            let v = simulate_json(&deck, &model, &sim, &out);
+            outln!("{}", wheelrail_io::outputs::json_string(&v)?)?;
+        } else {
+            let (h, steps) = sim.pass.step();
+            outln!(
+                "# simulate, {} law: {steps} steps of {h:.4e} s",
+                sim.model_name
+            )?;
+            let s = &out.summary;
+            outln!(
+                "P range (N): {:.6e} .. {:.6e}",
+                s.p_range_n[0],
+                s.p_range_n[1]
+            )?;
+            outln!(
+                "loss-of-contact fraction: {:.4}",
+                s.loss_of_contact_fraction
+            )?;
+            if let Some(hm) = &out.harmonic {
+                outln!("# harmonic at {:.3} Hz (magnitude, phase deg)", hm.freq_hz)?;
+                for (k, z) in [
+                    ("p_n", hm.p_n),
+                    ("qx_n", hm.qx_n),
+                    ("qy_n", hm.qy_n),
+                    ("r_theta_m", hm.r_theta_m),
+                    ("w_w", hm.w_w),
+                ] {
+                    outln!("{k:>10} {:>12.4e} {:>9.3}", z.norm(), z.arg().to_degrees())?;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A progress bar on stderr over 1000 units, only when stderr is a terminal.
+fn progress_bar() -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(1000),
+        indicatif::ProgressDrawTarget::stderr(),
+    );
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{spinner} [{elapsed_precise}] {wide_bar} {percent}%, eta {eta}",
+    ) {
+        bar.set_style(style);
+    }
+    Some(bar)
+}

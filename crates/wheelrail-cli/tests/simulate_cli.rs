@@ -1,0 +1,158 @@
+//! `wheelrail simulate` (issue 13), run as the real binary: the harmonic of the time domain
+//! equals `wheelrail response` on the causal deck (review D1), the history CSV, bad input.
+
+use std::process::Command;
+
+fn run(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+        .args(args)
+        .output()
+        .expect("run wheelrail")
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{:?}: {}",
+        args,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON")
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("wheelrail-sim-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("dir");
+    d
+}
+
+/// The small ripple (1 % of the reference) on the causal deck.
+const SMALL: &[&str] = &[
+    "--set",
+    "support.damping=causal",
+    "--set",
+    "ripple.displacement_m=5e-8",
+    "--set",
+    "ripple.rotation_rad=3.3e-6",
+];
+
+fn pair(v: &serde_json::Value) -> (f64, f64) {
+    (
+        v[0].as_f64().unwrap_or(f64::NAN),
+        v[1].as_f64().unwrap_or(f64::NAN),
+    )
+}
+
+#[test]
+fn harmonic_equals_response_on_the_causal_deck() {
+    // time_domain.md §2.3, §6: λ = 50 mm at 27.8 m/s is 556 Hz; the time domain (full slip)
+    // against `response --model high-spin` at 556 Hz, both on support.damping = causal:
+    // within 1 % and 1° for every key of the contract (measured ≤ 0.04 %, 0.04°).
+    let mut a = SMALL.to_vec();
+    a.extend(["simulate", "--model", "full-slip", "--json"]);
+    let s = json(&a);
+    let mut b = SMALL.to_vec();
+    b.extend([
+        "response",
+        "--model",
+        "high-spin",
+        "--freq",
+        "556:600:2",
+        "--json",
+    ]);
+    let r = json(&b);
+    let f = s["harmonic"]["freq_hz"].as_f64().unwrap_or(0.0);
+    assert!((f - 556.0).abs() < 1e-9, "{f}");
+    assert_eq!(r["frequency_hz"][0].as_f64(), Some(556.0));
+    for k in ["p_n", "qx_n", "qy_n", "r_theta_m", "w_w"] {
+        let (tr, ti) = pair(&s["harmonic"][k]);
+        let (fr, fi) = pair(&r["response"][k][0]);
+        let amp = (tr.hypot(ti) / fr.hypot(fi) - 1.0).abs();
+        let mut dph = (ti.atan2(tr) - fi.atan2(fr)).to_degrees();
+        dph = (dph + 180.0).rem_euclid(360.0) - 180.0;
+        assert!(
+            amp < 0.01 && dph.abs() < 1.0,
+            "{k}: amplitude {amp}, phase {dph}°"
+        );
+    }
+    assert_eq!(s["units"]["p_n"], "N");
+    assert!(
+        s["energy_j"]["imbalance"].as_f64().unwrap_or(1.0).abs()
+            < 1e-3 * s["energy_j"]["drive"].as_f64().unwrap_or(0.0).abs()
+    );
+}
+
+#[test]
+fn history_csv_has_every_recorded_step_with_units() {
+    let d = tmp("csv");
+    let p = d.join("h.csv");
+    let ps = p.to_string_lossy().to_string();
+    let out = run(&[
+        "--set",
+        "simulate.record_every=10",
+        "simulate",
+        "--duration-s",
+        "0.02",
+        "--csv",
+        &ps,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&p).expect("csv");
+    let mut lines = text.lines();
+    let head = lines.next().unwrap_or("");
+    assert!(
+        head.starts_with("time_s,x_m,p_n,qx_n,qy_n,mz_nm,"),
+        "{head}"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| {
+            l.split(',')
+                .map(|x| x.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    // 0.02 s of 9.992 µs steps (the 50 mm period in 180 whole steps) = 2002 steps: every
+    // 10th and the last
+    assert_eq!(rows.len(), 2002 / 10 + 1, "rows");
+    let last = rows.last().map_or(0.0, |r| r[0]);
+    assert!(
+        (last - 2002.0 * 0.05 / 27.8 / 180.0).abs() < 1e-12,
+        "{last}"
+    );
+    assert!(rows
+        .iter()
+        .all(|r| r.len() == head.split(',').count() && r.iter().all(|x| x.is_finite())));
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_key_and_writes_nothing() {
+    let d = tmp("bad");
+    let p = d.join("h.csv");
+    let ps = p.to_string_lossy().to_string();
+    for (args, key) in [
+        (vec!["--set", "simulate.step_s=2e-5"], "step_s"),
+        (vec!["--set", "ripple.wavelength_m=0.01"], "wavelength_m"),
+        (
+            vec!["--set", "ripple.wavelength_m=-1"],
+            "ripple.wavelength_m",
+        ),
+    ] {
+        let mut a = args.clone();
+        a.extend(["simulate", "--csv", &ps]);
+        let out = run(&a);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(key), "{args:?}: {err}");
+        assert!(!p.exists(), "{args:?} wrote the CSV");
+    }
+    let out = run(&["simulate", "--duration-s", "-1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--duration-s"));
+    let _ = std::fs::remove_dir_all(&d);
+}
