@@ -58,6 +58,8 @@ enum Command {
     Sweep(commands::sweep::SweepCmd),
     /// Nonlinear wheel pass in the time domain over the deck's ripple (issue 13).
     Simulate(commands::simulate::SimulateCmd),
+    /// Corrugation growth over many passes, resumable (`--out DIR`; issue 13).
+    Corrugate(commands::corrugate::CorrugateCmd),
 }
 
 /// The error of every command: the I/O boundary's one error type, with its exit code
@@ -91,6 +93,7 @@ fn main() -> ExitCode {
         Command::Reproduce(c) => c.run(&cli.deck),
         Command::Sweep(c) => c.run(&cli.deck),
         Command::Simulate(c) => c.run(&cli.deck),
+        Command::Corrugate(c) => c.run(&cli.deck),
     };
     exit_code(result.and_then(|()| output::flush_stdout()))
 }

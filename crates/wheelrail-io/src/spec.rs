@@ -48,6 +48,31 @@ pub struct TimeDeck {
     pub resolve_hz: f64,
     /// Write every n-th step to the history CSV (–).
     pub record_every: usize,
+    /// `[corrugate]`: total passes N.
+    pub passes: u64,
+    /// `[corrugate]`: passes per wear update M.
+    pub update_every: u64,
+    /// `[corrugate]`: wear law, `frictional-work` or `archard` (time_domain.md §8.1).
+    pub wear_law: &'static str,
+    /// `[corrugate]`: wear coefficient, m³/J (frictional work) or m²/N (Archard k/H).
+    pub wear_coefficient: f64,
+    /// `[corrugate]`: length of the periodic test section (m).
+    pub section_length_m: f64,
+    /// `[corrugate]`: grid spacing of the roughness state (m).
+    pub grid_spacing_m: f64,
+    /// `[corrugate]`: run-in before the section (m).
+    pub run_in_m: f64,
+    /// `[corrugate]`: a spectrum every this many updates.
+    pub spectrum_every: u64,
+    /// `[corrugate]`: largest M·max|dΔ|/rms(Δ) of one update (–).
+    pub max_relative_update: f64,
+    /// `[corrugate]`: second traffic class speed (m/s); the first is the deck's operating
+    /// speed and load.
+    pub mix_speed_m_s: f64,
+    /// `[corrugate]`: second traffic class wheel load (N).
+    pub mix_load_n: f64,
+    /// `[corrugate]`: share of the second class (0: one class only).
+    pub mix_share: f64,
 }
 
 impl TimeDeck {
@@ -61,6 +86,18 @@ impl TimeDeck {
             duration_s: 0.3,
             resolve_hz: 5000.0,
             record_every: 1,
+            passes: 1000,
+            update_every: 100,
+            wear_law: "frictional-work",
+            wear_coefficient: 1e-12,
+            section_length_m: 0.5,
+            grid_spacing_m: 1e-3,
+            run_in_m: 3.0,
+            spectrum_every: 1,
+            max_relative_update: 0.05,
+            mix_speed_m_s: 20.0,
+            mix_load_n: 100e3,
+            mix_share: 0.0,
         }
     }
 }
@@ -445,6 +482,39 @@ static PARAMS: &[Param] = &[
         doc: "write every n-th step to the history CSV",
         get: |st| Value::Int(st.time.record_every as i64),
         set: |st, v| st.time.record_every = match v { Value::Int(i) => *i as usize, _ => 1 } },
+    // ---- corrugation over many passes (issue 13, time_domain.md 8, 10.2): `wheelrail corrugate`
+    Param { key: "corrugate.passes", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "total wheel passes",
+        get: |st| Value::Int(st.time.passes as i64),
+        set: |st, v| st.time.passes = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    Param { key: "corrugate.update_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "passes per wear update (the wear of one pass per class times this, time_domain.md 8.4)",
+        get: |st| Value::Int(st.time.update_every as i64),
+        set: |st, v| st.time.update_every = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    Param { key: "corrugate.wear_law", kind: Kind::Choice(&["frictional-work", "archard"]), unit: "-",
+        doc: "wear law: depth = k W/V q (frictional work, k in m^3/J) or (k/H) W/(mu V) q (Archard, k/H in m^2/N) (time_domain.md 8.1)",
+        get: |st| Value::Str(st.time.wear_law.into()),
+        set: |st, v| st.time.wear_law = if s(v) == "archard" { "archard" } else { "frictional-work" } },
+    float_param!("corrugate.wear_coefficient", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e-3) }, "m^3/J or m^2/N",
+        "wear coefficient of the wear law", |st| st.time.wear_coefficient),
+    float_param!("corrugate.section_length_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(100.0) }, "m",
+        "length of the periodic test section (a whole number of ripple wavelengths)", |st| st.time.section_length_m),
+    float_param!("corrugate.grid_spacing_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1.0) }, "m",
+        "grid spacing of the roughness state (at most section / 8)", |st| st.time.grid_spacing_m),
+    float_param!("corrugate.run_in_m", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(1000.0) }, "m",
+        "run-in before the section over the same periodic roughness (time_domain.md 8.4)", |st| st.time.run_in_m),
+    Param { key: "corrugate.spectrum_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "record a third-octave spectrum every this many updates",
+        get: |st| Value::Int(st.time.spectrum_every as i64),
+        set: |st, v| st.time.spectrum_every = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    float_param!("corrugate.max_relative_update", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1.0) }, "-",
+        "largest update M max|dDelta| / rms(Delta) (time_domain.md 8.4)", |st| st.time.max_relative_update),
+    float_param!("corrugate.mix_speed_m_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(150.0) }, "m/s",
+        "speed of the second traffic class (the first: operating speed and load)", |st| st.time.mix_speed_m_s),
+    float_param!("corrugate.mix_load_n", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e6) }, "N",
+        "wheel load of the second traffic class", |st| st.time.mix_load_n),
+    float_param!("corrugate.mix_share", Kind::Float { min: Bound::Incl(0.0), max: Bound::Excl(1.0) }, "-",
+        "share of the passes taken by the second class (0: one class)", |st| st.time.mix_share),
 ];
 
 /// Former names of keys, accepted wherever a key is (decks, `--set`, `--vary`, Python):

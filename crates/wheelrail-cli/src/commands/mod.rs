@@ -1,6 +1,7 @@
 //! One module per command.
 
 pub mod contact;
+pub mod corrugate;
 pub mod creep;
 pub mod deck;
 pub mod receptance;

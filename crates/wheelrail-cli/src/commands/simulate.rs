@@ -81,7 +81,7 @@ impl SimulateCmd {
 }
 
 /// A progress bar on stderr over 1000 units, only when stderr is a terminal.
-fn progress_bar() -> Option<indicatif::ProgressBar> {
+pub fn progress_bar() -> Option<indicatif::ProgressBar> {
     use std::io::IsTerminal;
     if !std::io::stderr().is_terminal() {
         return None;

@@ -3,6 +3,7 @@
 //! Python bindings. Response quantities come from the table in [`quantity`].
 
 pub mod contact;
+pub mod corrugate;
 pub mod creep;
 pub mod quantity;
 pub mod receptance;

@@ -64,9 +64,29 @@ pub fn time_deck(deck: &Deck) -> TimeDeck {
     t.step_s = fl("simulate.step_s", t.step_s);
     t.duration_s = fl("simulate.duration_s", t.duration_s);
     t.resolve_hz = fl("simulate.resolve_hz", t.resolve_hz);
-    if let Some(Value::Int(i)) = deck.value("simulate.record_every") {
-        t.record_every = i.max(1) as usize;
+    let int = |k: &str, d: u64| match deck.value(k) {
+        Some(Value::Int(i)) => i.max(1) as u64,
+        _ => d,
+    };
+    t.record_every = int("simulate.record_every", t.record_every as u64) as usize;
+    t.passes = int("corrugate.passes", t.passes);
+    t.update_every = int("corrugate.update_every", t.update_every);
+    t.spectrum_every = int("corrugate.spectrum_every", t.spectrum_every);
+    if let Some(Value::Str(w)) = deck.value("corrugate.wear_law") {
+        t.wear_law = if w == "archard" {
+            "archard"
+        } else {
+            "frictional-work"
+        };
     }
+    t.wear_coefficient = fl("corrugate.wear_coefficient", t.wear_coefficient);
+    t.section_length_m = fl("corrugate.section_length_m", t.section_length_m);
+    t.grid_spacing_m = fl("corrugate.grid_spacing_m", t.grid_spacing_m);
+    t.run_in_m = fl("corrugate.run_in_m", t.run_in_m);
+    t.max_relative_update = fl("corrugate.max_relative_update", t.max_relative_update);
+    t.mix_speed_m_s = fl("corrugate.mix_speed_m_s", t.mix_speed_m_s);
+    t.mix_load_n = fl("corrugate.mix_load_n", t.mix_load_n);
+    t.mix_share = fl("corrugate.mix_share", t.mix_share);
     t
 }
 
