@@ -58,6 +58,10 @@ enum Command {
     Sweep(commands::sweep::SweepCmd),
     /// Exact rolling contact of the deck (Kalker's 3-D theory): coefficients, forces, Jacobian, traction and stick/slip map.
     RollingContact(commands::rolling_contact::RollingContactCmd),
+    /// Nonlinear wheel pass in the time domain over the deck's ripple (issue 13).
+    Simulate(commands::simulate::SimulateCmd),
+    /// Corrugation growth over many passes, resumable (`--out DIR`; issue 13).
+    Corrugate(commands::corrugate::CorrugateCmd),
 }
 
 /// The error of every command: the I/O boundary's one error type, with its exit code
@@ -91,6 +95,8 @@ fn main() -> ExitCode {
         Command::Reproduce(c) => c.run(&cli.deck),
         Command::Sweep(c) => c.run(&cli.deck),
         Command::RollingContact(c) => c.run(&cli.deck),
+        Command::Simulate(c) => c.run(&cli.deck),
+        Command::Corrugate(c) => c.run(&cli.deck),
     };
     exit_code(result.and_then(|()| output::flush_stdout()))
 }

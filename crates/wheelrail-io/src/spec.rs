@@ -36,6 +36,80 @@ pub struct DeckState {
     /// Cells per axis of the patch for Kalker's harmonic transient factors
     /// (`contact.transient = "kalker"`, `exact_law.md` §3.2).
     pub harmonic_cells: usize,
+    /// The time-domain deck values (`simulate`, issue 13; time_domain.md).
+    pub time: TimeDeck,
+}
+
+/// The deck values of the time-domain commands (issue 13, `docs/model/time_domain.md`):
+/// not part of the frequency-domain model, so they live beside it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeDeck {
+    /// Ripple wavelength λ (m): the sinusoidal ripple of `simulate` has frequency V/λ
+    /// (time_domain.md §5).
+    pub ripple_wavelength_m: f64,
+    /// Raised-cosine fade-in of the ripple, in periods (time_domain.md §5).
+    pub ripple_ramp_periods: f64,
+    /// Requested time step h (s); the ripple period is divided into whole steps no longer
+    /// than this (time_domain.md §4.2, §6).
+    pub step_s: f64,
+    /// Simulated duration (s).
+    pub duration_s: f64,
+    /// Highest frequency the step must resolve (Hz): h ≤ 1/(20 f) (time_domain.md §4.2).
+    pub resolve_hz: f64,
+    /// Write every n-th step to the history CSV (–).
+    pub record_every: usize,
+    /// `[corrugate]`: total passes N.
+    pub passes: u64,
+    /// `[corrugate]`: passes per wear update M.
+    pub update_every: u64,
+    /// `[corrugate]`: wear law, `frictional-work` or `archard` (time_domain.md §8.1).
+    pub wear_law: &'static str,
+    /// `[corrugate]`: wear coefficient, m³/J (frictional work) or m²/N (Archard k/H).
+    pub wear_coefficient: f64,
+    /// `[corrugate]`: length of the periodic test section (m).
+    pub section_length_m: f64,
+    /// `[corrugate]`: grid spacing of the roughness state (m).
+    pub grid_spacing_m: f64,
+    /// `[corrugate]`: run-in before the section (m).
+    pub run_in_m: f64,
+    /// `[corrugate]`: a spectrum every this many updates.
+    pub spectrum_every: u64,
+    /// `[corrugate]`: largest M·max|dΔ|/rms(Δ) of one update (–).
+    pub max_relative_update: f64,
+    /// `[corrugate]`: second traffic class speed (m/s); the first is the deck's operating
+    /// speed and load.
+    pub mix_speed_m_s: f64,
+    /// `[corrugate]`: second traffic class wheel load (N).
+    pub mix_load_n: f64,
+    /// `[corrugate]`: share of the second class (0: one class only).
+    pub mix_share: f64,
+}
+
+impl TimeDeck {
+    /// The defaults: λ = 50 mm (556 Hz at 27.8 m/s), 5 ramp periods, h = 10 µs, 0.3 s,
+    /// 5 kHz resolved, every step recorded.
+    pub fn reference() -> Self {
+        TimeDeck {
+            ripple_wavelength_m: 0.05,
+            ripple_ramp_periods: 5.0,
+            step_s: 1e-5,
+            duration_s: 0.3,
+            resolve_hz: 5000.0,
+            record_every: 1,
+            passes: 1000,
+            update_every: 100,
+            wear_law: "frictional-work",
+            wear_coefficient: 1e-12,
+            section_length_m: 0.5,
+            grid_spacing_m: 1e-3,
+            run_in_m: 3.0,
+            spectrum_every: 1,
+            max_relative_update: 0.05,
+            mix_speed_m_s: 20.0,
+            mix_load_n: 100e3,
+            mix_share: 0.0,
+        }
+    }
 }
 
 impl DeckState {
@@ -60,6 +134,7 @@ impl DeckState {
             wheel_rigid: RigidWheelset::coach_920mm(),
             wheel_modes: ModeTable::new(),
             harmonic_cells: 20,
+            time: TimeDeck::reference(),
         }
     }
 
@@ -409,6 +484,17 @@ static PARAMS: &[Param] = &[
     float_param!("support.sleeper_mass_kg_per_m", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(8000.0) }, "kg/m", "sleeper mass per rail per metre (Table 1's 150 kg/m is per track; README item 4) (bounds: Part 2's value / 100 to x 100, rounded: the range in which the track model is tested to compute, deck_bounds.md)", |st| st.model.support.sleeper_mass_kg_per_m),
     float_param!("support.ballast_stiffness_n_per_m2", Kind::Float { min: Bound::Incl(500000.0), max: Bound::Incl(5000000000.0) }, "N/m^2", "ballast stiffness k_z2 per metre (bounds: Part 2's value / 100 to x 100, rounded: the range in which the track model is tested to compute, deck_bounds.md)", |st| st.model.support.ballast_stiffness_n_per_m2),
     float_param!("support.ballast_loss_factor", LOSS, "-", "ballast loss factor eta_b", |st| st.model.support.ballast_loss_factor),
+    // ---- support: damping model (issue 13, docs/model/damping.md)
+    Param { key: "support.damping", kind: Kind::Choice(&["hysteretic", "causal"]), unit: "-",
+        doc: "track damping: hysteretic k(1 + i eta) (Part 2) or causal Kelvin-Voigt k(1 + i eta f/f_ref) for pads, ballast and rail (damping.md 1)",
+        get: |st| Value::Str(match st.model.support.damping { Damping::Hysteretic => "hysteretic", Damping::Causal => "causal" }.into()),
+        set: |st, v| st.model.support.damping = if s(v) == "causal" { Damping::Causal } else { Damping::Hysteretic } },
+    float_param!("support.causal_pad_ref_hz", POS, "Hz",
+        "frequency where the causal pad damper equals eta_p (also the stability count's)", |st| st.model.support.causal_reference.pad_hz),
+    float_param!("support.causal_ballast_ref_hz", POS, "Hz",
+        "frequency where the causal ballast damper equals eta_b (also the stability count's)", |st| st.model.support.causal_reference.ballast_hz),
+    float_param!("support.causal_rail_ref_hz", POS, "Hz",
+        "frequency where the causal rail damping equals eta_r (also the stability count's)", |st| st.model.support.causal_reference.rail_hz),
     // ---- coupling
     Param { key: "coupling.form", kind: Kind::Choice(&["corrected", "track-literal"]), unit: "-",
         doc: "single-point assembly: corrected (README Corrections 1) or track.md 5.5 verbatim",
@@ -467,6 +553,54 @@ static PARAMS: &[Param] = &[
         "wheelset roll inertia I_x about its axle-centre longitudinal axis (1120 kg m^2, Iwnicki 1998 as recalled, not checked; wheel.md 3); bounds 1 to 1e5 kg m^2 (deck_bounds.md)", |st| st.wheel_rigid.roll_inertia_kg_m2),
     float_param!("wheel.contact_offset_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(5.0) }, "m",
         "lateral offset b0 of the contact from the wheelset centre (0.75 m: half the 1.5 m running-circle spacing of standard gauge, as recalled; wheel.md 3)", |st| st.wheel_rigid.contact_offset_m),
+    // ---- time domain (issue 13, docs/model/time_domain.md): `wheelrail simulate`
+    float_param!("ripple.wavelength_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(10.0) }, "m",
+        "ripple wavelength lambda of the time-domain commands (frequency V/lambda; at least 2 pi a, time_domain.md 5)", |st| st.time.ripple_wavelength_m),
+    float_param!("ripple.ramp_periods", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(1000.0) }, "-",
+        "raised-cosine fade-in of the ripple in the time domain, in periods (time_domain.md 5)", |st| st.time.ripple_ramp_periods),
+    float_param!("simulate.step_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e-3) }, "s",
+        "largest time step; a ripple period is divided into whole steps (time_domain.md 4.2, 6)", |st| st.time.step_s),
+    float_param!("simulate.duration_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(100.0) }, "s",
+        "simulated time (--duration-s overrides)", |st| st.time.duration_s),
+    float_param!("simulate.resolve_hz", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e6) }, "Hz",
+        "highest frequency the step resolves: step_s <= 1/(20 f) (time_domain.md 4.2)", |st| st.time.resolve_hz),
+    Param { key: "simulate.record_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "write every n-th step to the history CSV",
+        get: |st| Value::Int(st.time.record_every as i64),
+        set: |st, v| st.time.record_every = match v { Value::Int(i) => *i as usize, _ => 1 } },
+    // ---- corrugation over many passes (issue 13, time_domain.md 8, 10.2): `wheelrail corrugate`
+    Param { key: "corrugate.passes", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "total wheel passes",
+        get: |st| Value::Int(st.time.passes as i64),
+        set: |st, v| st.time.passes = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    Param { key: "corrugate.update_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "passes per wear update (the wear of one pass per class times this, time_domain.md 8.4)",
+        get: |st| Value::Int(st.time.update_every as i64),
+        set: |st, v| st.time.update_every = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    Param { key: "corrugate.wear_law", kind: Kind::Choice(&["frictional-work", "archard"]), unit: "-",
+        doc: "wear law: depth = k W/V q (frictional work, k in m^3/J) or (k/H) W/(mu V) q (Archard, k/H in m^2/N) (time_domain.md 8.1)",
+        get: |st| Value::Str(st.time.wear_law.into()),
+        set: |st, v| st.time.wear_law = if s(v) == "archard" { "archard" } else { "frictional-work" } },
+    float_param!("corrugate.wear_coefficient", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e-3) }, "m^3/J or m^2/N",
+        "wear coefficient of the wear law", |st| st.time.wear_coefficient),
+    float_param!("corrugate.section_length_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(100.0) }, "m",
+        "length of the periodic test section (a whole number of ripple wavelengths)", |st| st.time.section_length_m),
+    float_param!("corrugate.grid_spacing_m", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1.0) }, "m",
+        "grid spacing of the roughness state (at most section / 8)", |st| st.time.grid_spacing_m),
+    float_param!("corrugate.run_in_m", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(1000.0) }, "m",
+        "run-in before the section over the same periodic roughness (time_domain.md 8.4)", |st| st.time.run_in_m),
+    Param { key: "corrugate.spectrum_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
+        doc: "record a third-octave spectrum every this many updates",
+        get: |st| Value::Int(st.time.spectrum_every as i64),
+        set: |st, v| st.time.spectrum_every = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    float_param!("corrugate.max_relative_update", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1.0) }, "-",
+        "largest update M max|dDelta| / rms(Delta) (time_domain.md 8.4)", |st| st.time.max_relative_update),
+    float_param!("corrugate.mix_speed_m_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(150.0) }, "m/s",
+        "speed of the second traffic class (the first: operating speed and load)", |st| st.time.mix_speed_m_s),
+    float_param!("corrugate.mix_load_n", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e6) }, "N",
+        "wheel load of the second traffic class", |st| st.time.mix_load_n),
+    float_param!("corrugate.mix_share", Kind::Float { min: Bound::Incl(0.0), max: Bound::Excl(1.0) }, "-",
+        "share of the passes taken by the second class (0: one class)", |st| st.time.mix_share),
 ];
 
 /// The array of tables of wheel modes (`[[wheel.mode]]`; `docs/model/wheel.md` §4): one row

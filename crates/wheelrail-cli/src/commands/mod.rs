@@ -1,12 +1,14 @@
 //! One module per command.
 
 pub mod contact;
+pub mod corrugate;
 pub mod creep;
 pub mod deck;
 pub mod receptance;
 pub mod reproduce;
 pub mod response;
 pub mod rolling_contact;
+pub mod simulate;
 pub mod stability;
 pub mod sweep;
 pub mod wear_modes;

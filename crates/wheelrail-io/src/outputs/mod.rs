@@ -3,12 +3,14 @@
 //! Python bindings. Response quantities come from the table in [`quantity`].
 
 pub mod contact;
+pub mod corrugate;
 pub mod creep;
 pub mod positions;
 pub mod quantity;
 pub mod receptance;
 pub mod response;
 pub mod rolling_contact;
+pub mod simulate;
 pub mod stability;
 pub mod stream;
 pub mod wear;
