@@ -144,3 +144,54 @@ pub fn real_solve(a: &Mat<f64>, b: &mut Mat<f64>) {
     let lu = a.partial_piv_lu();
     lu.solve_in_place(b.as_mut());
 }
+
+/// The `n_want` lowest eigenvalues of K x = λ M x (K, M symmetric, K + σM positive definite) by
+/// block subspace iteration with Rayleigh–Ritz (Bathe & Wilson, *Numerical Methods in Finite
+/// Element Analysis*, 1976, §10.3): one Cholesky of K + σM, then Y = (K + σM)⁻¹ M X and the
+/// projected problem at every step. Converged when every wanted λ changes by less than
+/// `1e-9` relative (the round-off floor of the projected problem is ≈ 1e-10); otherwise [`FeError::SolverFailed`] with the last relative change. Cost
+/// O(n³/3) for the factor plus O(n² p) per step (p = n_want + 6), against O(n³ · 10) for the
+/// dense eigenproblem: the route for fine meshes (section_fe.md §3.6).
+pub fn sym_gen_lowest_eigvals(
+    k: &Mat<f64>,
+    m: &Mat<f64>,
+    sigma: f64,
+    n_want: usize,
+    what: &'static str,
+) -> Result<Vec<f64>> {
+    let n = k.nrows();
+    let p = (n_want + 6).min(n);
+    let ks = Mat::<f64>::from_fn(n, n, |i, j| k[(i, j)] + sigma * m[(i, j)]);
+    let llt = ks
+        .llt(Side::Lower)
+        .map_err(|_| FeError::NotPositiveDefinite { what })?;
+    // Deterministic start: smooth, independent patterns of the DOF index.
+    let mut x = Mat::<f64>::from_fn(n, p, |i, j| {
+        let t = (i as f64 + 0.5) / n as f64;
+        (std::f64::consts::PI * (j as f64 + 1.0) * t).sin()
+            + if i % (j + 2) == 0 { 1.0 } else { 0.0 }
+    });
+    let mut last: Vec<f64> = vec![f64::INFINITY; p];
+    let mut change = f64::INFINITY;
+    for _ in 0..200 {
+        let mut y = m * &x;
+        llt.solve_in_place(y.as_mut());
+        let kr = y.transpose() * (k * &y);
+        let mr = y.transpose() * (m * &y);
+        let sym = |a: &Mat<f64>| Mat::<f64>::from_fn(p, p, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+        let (vals, q) = sym_gen_eig_shifted(&sym(&kr), &sym(&mr), sigma, what)?;
+        x = &y * &q;
+        change = (0..n_want)
+            .map(|i| ((vals[i] - last[i]) / vals[i].abs().max(1e-300)).abs())
+            .fold(0.0, f64::max);
+        last = vals;
+        if change < 1e-9 {
+            last.truncate(n_want);
+            return Ok(last);
+        }
+    }
+    Err(FeError::SolverFailed {
+        what,
+        detail: format!("subspace iteration not converged: last relative change {change:e}"),
+    })
+}

@@ -103,6 +103,12 @@ impl SectionProperties {
                 swz += qp.w * om * z;
             }
         }
+        // Shear centre from the change of pole of ω (section_fe.md §2.6), general axes:
+        // ω_P = ω_C − z_P y + y_P z with ∫ω_P y = ∫ω_P z = 0 at the shear centre P:
+        // I_zz z_P − I_yz y_P = ∫ωy,  I_yz z_P − I_yy y_P = ∫ωz  (P relative to the centroid).
+        let det = izz * iyy - iyz * iyz;
+        let dz = (iyy * swy - iyz * swz) / det;
+        let dy = (iyz * swy - izz * swz) / det;
         Ok(Self {
             area_m2: a,
             centroid_y_m: yc,
@@ -112,8 +118,8 @@ impl SectionProperties {
             i_yz_m4: iyz,
             i_p_m4: iyy + izz,
             torsion_j_m4: jt,
-            shear_centre_y_m: yc - swz / iyy,
-            shear_centre_z_m: zc + swy / izz,
+            shear_centre_y_m: yc + dy,
+            shear_centre_z_m: zc + dz,
         })
     }
 }

@@ -2,7 +2,10 @@
 //! vs k-integral (section_fe.md §3–4, §6).
 
 use num_complex::Complex64 as C64;
-use wheelrail_fe::rail::{Foundation, Material, RailProfile, RailWfe, RailWfeOptions};
+use std::sync::OnceLock;
+use wheelrail_fe::rail::{
+    in_plane_cut_ons_hz, Foundation, Material, RailProfile, RailWfe, RailWfeOptions,
+};
 use wheelrail_fe::section::SectionProperties;
 
 fn wfe(foundation: Option<Foundation>, eta: f64, h_m: f64) -> RailWfe {
@@ -21,6 +24,13 @@ fn wfe(foundation: Option<Foundation>, eta: f64, h_m: f64) -> RailWfe {
     .unwrap()
 }
 
+/// The default build (soft pads, η_r = 0.01, h = 13 mm), shared by the tests of this file
+/// (one build instead of four).
+fn default_wfe() -> &'static RailWfe {
+    static W: OnceLock<RailWfe> = OnceLock::new();
+    W.get_or_init(|| wfe(Some(Foundation::soft_pads()), 0.01, 0.013))
+}
+
 fn rel(a: C64, b: C64) -> f64 {
     (a - b).norm() / b.norm()
 }
@@ -29,11 +39,12 @@ fn rel(a: C64, b: C64) -> f64 {
 fn cut_ons_against_hwf_and_spec() {
     // Pads on a rigid sleeper (soft): HWF 47.18 / 129.70 Hz (track.md §3.8), vertical bounce on
     // the pad alone √(k_z1/m_r)/2π = 150.0 Hz; spec WFE (CST) 47.2, 129.6, 149.9, ≈ 1745 Hz.
-    let w = wfe(Some(Foundation::soft_pads()), 0.01, 0.013);
+    let w = default_wfe();
     let f = w.cut_on_frequencies_hz().unwrap();
-    assert!((f[0] - 47.2).abs() < 0.2, "{f:?}");
-    assert!((f[1] - 129.6).abs() < 0.5, "{f:?}");
-    assert!((f[2] - 149.93).abs() < 0.1, "{f:?}");
+    // The reviewer's independent P2 WFE: 47.16, 129.60, 149.93 Hz, mesh-independent to 0.01 Hz.
+    assert!((f[0] - 47.16).abs() < 0.02, "{f:?}");
+    assert!((f[1] - 129.60).abs() < 0.02, "{f:?}");
+    assert!((f[2] - 149.93).abs() < 0.01, "{f:?}");
     // Web bending: no calibration. Part 2: 1650 Hz; HWF calibrated 1650, as partitioned 1917.
     assert!(
         f[3] > 1700.0 && f[3] < 1800.0,
@@ -42,33 +53,61 @@ fn cut_ons_against_hwf_and_spec() {
     );
 }
 
-#[test]
-fn web_bending_cut_on_converges() {
-    // h = 20, 14, 10 mm (723, 1107, 1641 DOF): monotone from above, within 0.2 % of each other
-    // and within 0.5 % of the spec's extrapolated linear-triangle value, 1745 Hz. The differences
-    // (1.0, 1.9 Hz; 3.2 Hz more to 7 mm) are not yet in the asymptotic range: the chamfered
-    // fillets are re-entrant corners whose singularity governs the rate (section_fe.md §3.6).
-    let f: Vec<f64> = [0.02, 0.014, 0.01]
-        .iter()
+/// Least-squares fit f = f∞ + C h^p at a fixed order p, h = DOF^{-1/2} (the effective element
+/// size: the block divisions are rounded up, so the nominal h is not proportional to it).
+fn extrapolate(dofs: &[usize], f: &[f64], p: f64) -> f64 {
+    let x: Vec<f64> = dofs.iter().map(|&d| (d as f64).powf(-0.5 * p)).collect();
+    let n = x.len() as f64;
+    let (sx, sf) = (x.iter().sum::<f64>(), f.iter().sum::<f64>());
+    let sxx: f64 = x.iter().map(|v| v * v).sum();
+    let sxf: f64 = x.iter().zip(f).map(|(a, b)| a * b).sum();
+    let c = (n * sxf - sx * sf) / (n * sxx - sx * sx);
+    (sf - c * sx) / n
+}
+
+fn cut_on_sequence(hs: &[f64]) -> (Vec<usize>, Vec<f64>) {
+    let p = RailProfile::bs113a();
+    hs.iter()
         .map(|&h| {
-            let w = RailWfe::new(
-                RailProfile::bs113a(),
-                Material::rail_steel(),
-                Some(Foundation::soft_pads()),
-                RailWfeOptions {
-                    h_m: h,
-                    basis_n_k: 1,
-                    basis_krylov_blocks: 1,
-                    ..Default::default()
-                },
+            let dof = 3 * p.mesh(h).unwrap().n_nodes();
+            let f = in_plane_cut_ons_hz(
+                &p,
+                &Material::rail_steel(),
+                Some(&Foundation::soft_pads()),
+                h,
+                4,
             )
             .unwrap();
-            w.cut_on_frequencies_hz().unwrap()[3]
+            (dof, f[3])
         })
-        .collect();
+        .unzip()
+}
+
+#[test]
+fn web_bending_cut_on_converges() {
+    // h = 20, 10, 7 mm (723, 1641, 3147 DOF). Independent truth: the reviewer's P2-triangle
+    // sequence to 1.25 mm (63 870 DOF), converged 1742 ± 1.5 Hz (section_fe.md §3.6). Q9 values
+    // are upper bounds (Rayleigh–Ritz), decrease monotonically, and the 7 mm one lies within
+    // 0.3 % of 1742 Hz.
+    let (_, f) = cut_on_sequence(&[0.02, 0.01, 0.007]);
     assert!(f[0] > f[1] && f[1] > f[2], "{f:?}");
-    assert!((f[0] - f[2]) / f[2] < 2e-3, "{f:?}");
-    assert!((f[2] / 1745.0 - 1.0).abs() < 5e-3, "{f:?}");
+    assert!(f[2] > 1742.0 - 1.5, "upper bound: {f:?}");
+    assert!((f[2] / 1742.0 - 1.0).abs() < 3e-3, "{f:?}");
+}
+
+#[test]
+#[ignore = "mesh study, ≈ 40 s: cargo test -p wheelrail-fe --test rail -- --ignored"]
+fn web_bending_cut_on_extrapolates_to_1742_hz() {
+    // h = 7, 5, 4, 3.5 mm (3147 … 10 617 DOF). The re-entrant corners (interior angle 231.3°)
+    // give the eigenvalue rate h^1.3 (Williams mode-I exponent 0.647, section_fe.md §3.6): the
+    // fit f∞ + C h^1.3 must land in the reviewer's 1742 ± 1.5 Hz, and h^1.0 (a slower rate) must
+    // stay within 1.5 Hz of it (the extrapolation is not sensitive to the assumed order).
+    let (dofs, f) = cut_on_sequence(&[0.007, 0.005, 0.004, 0.0035]);
+    assert!(f.windows(2).all(|w| w[1] < w[0]), "{f:?}");
+    let f13 = extrapolate(&dofs, &f, 1.3);
+    let f10 = extrapolate(&dofs, &f, 1.0);
+    assert!((f13 - 1742.0).abs() < 1.5, "f∞(p = 1.3) = {f13}");
+    assert!((f10 - f13).abs() < 1.5, "f∞(p = 1.0) = {f10}");
 }
 
 #[test]
@@ -113,7 +152,7 @@ fn low_frequency_waves_are_the_beams_of_the_section() {
 
 #[test]
 fn symmetric_section_decouples_vertical_and_lateral() {
-    let w = wfe(Some(Foundation::soft_pads()), 0.01, 0.013);
+    let w = default_wfe();
     for f in [100.0, 1000.0, 1750.0] {
         let r = w.receptance(f).unwrap();
         let scale = (r.h[0][0].norm() * r.h[1][1].norm()).sqrt();
@@ -129,7 +168,7 @@ fn symmetric_section_decouples_vertical_and_lateral() {
 
 #[test]
 fn passive_at_the_railhead() {
-    let w = wfe(Some(Foundation::soft_pads()), 0.01, 0.013);
+    let w = default_wfe();
     let freqs: Vec<f64> = (0..16).map(|i| 30.0 * 1.32f64.powi(i)).collect();
     for r in w.receptances(&freqs).unwrap() {
         for i in 0..3 {
@@ -217,7 +256,7 @@ fn receptances_against_the_spec_wfe() {
     // Spec §3.6 table, WFE of the same synthetic section (linear triangles, h = 4 mm, ±8 mm
     // patch), soft pads, η_p = 0.25, η_r = 0.01: |H22|, |H24|, |H44|. An independent
     // implementation with other elements: 3 % at 50–300 Hz.
-    let w = wfe(Some(Foundation::soft_pads()), 0.01, 0.013);
+    let w = default_wfe();
     for (f, h22, h24, h44) in [
         (50.0, 3.85e-7, 1.30e-6, 6.09e-6),
         (100.0, 6.09e-8, 2.40e-7, 4.44e-6),

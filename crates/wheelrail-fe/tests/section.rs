@@ -113,6 +113,24 @@ fn channel_shear_centre_lies_outside_the_web() {
     ];
     let m = Mesh::from_blocks(&blocks).unwrap();
     let p = SectionProperties::from_mesh(&m).unwrap();
+    // The same channel turned by 30° (I_yz ≠ 0, review D9): the shear centre turns with it
+    // (1e-9 relative to the section size), and J does not change.
+    let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let turn = |q: [f64; 2]| [c * q[0] - s * q[1], s * q[0] + c * q[1]];
+    let turned: Vec<Block> = blocks
+        .iter()
+        .map(|bl| Block::straight(bl.corners.map(turn), bl.nu, bl.nv, 0))
+        .collect();
+    let pt = SectionProperties::from_mesh(&Mesh::from_blocks(&turned).unwrap()).unwrap();
+    assert!(pt.i_yz_m4.abs() > 0.1 * pt.i_zz_m4.min(pt.i_yy_m4));
+    let want = turn([p.shear_centre_y_m, p.shear_centre_z_m]);
+    assert!(
+        (pt.shear_centre_y_m - want[0]).hypot(pt.shear_centre_z_m - want[1]) < 1e-9 * h,
+        "turned shear centre ({}, {}) vs {want:?}",
+        pt.shear_centre_y_m,
+        pt.shear_centre_z_m
+    );
+    assert!((pt.torsion_j_m4 / p.torsion_j_m4 - 1.0).abs() < 1e-9);
     let e = 3.0 * b * b / (h + 6.0 * b);
     assert!(p.shear_centre_z_m.abs() < 1e-9, "symmetric about z = 0");
     assert!(
@@ -143,22 +161,39 @@ fn bs113a_properties_against_polygon_and_spec() {
     assert!((p.centroid_z_m - zc).abs() < 1e-12);
     assert!((p.i_yy_m4 / (szz - a * zc * zc) - 1.0).abs() < 1e-10);
     assert!((p.i_zz_m4 / syy - 1.0).abs() < 1e-10);
-    // Spec (docs/model/reconstruction/track.md §1.2, linear-triangle FE, 1.5 mm): A 71.69 cm², z_c 74.6 mm,
-    // I_yy 2376 cm⁴, I_zz 422.6 cm⁴, J 190.8 cm⁴, z_s 43.4 mm.
-    assert!((p.area_m2 * 1e4 - 71.69).abs() < 0.01);
-    assert!((p.centroid_z_m * 1e3 - 74.6).abs() < 0.05);
-    assert!((p.i_yy_m4 * 1e8 - 2376.0).abs() < 1.0);
-    assert!((p.i_zz_m4 * 1e8 - 422.6).abs() < 0.1);
+    // Exact polygon integrals of the default (head half-width 69.85/2 = 34.925 mm), by this
+    // file's Green's-theorem code above and by python (section_fe.md §7): A = 71.69179 cm²,
+    // z_c = 74.60059 mm, I_yy = 2376.0855 cm⁴, I_zz = 422.5735 cm⁴.
+    assert!((p.area_m2 * 1e4 / 71.6917925 - 1.0).abs() < 1e-8);
+    assert!((p.i_yy_m4 * 1e8 / 2376.08553 - 1.0).abs() < 1e-8);
+    assert!((p.i_zz_m4 * 1e8 / 422.573494 - 1.0).abs() < 1e-8);
+    // The reviewer's independent values (review of section_fe.md, §3.1) are for the polygon as
+    // printed in §2.4 before this fix, head half-width 34.92 mm: A = 71.688212 cm², z_c =
+    // 74.597285 mm, I_yy = 2375.9251 cm⁴, I_zz = 422.5331 cm⁴ (exact; 1e-7, the digits given).
+    let printed = RailProfile {
+        head_width_m: 0.06984,
+        ..prof
+    };
+    let q = SectionProperties::from_mesh(&printed.mesh(0.006).unwrap()).unwrap();
+    assert!((q.area_m2 * 1e4 / 71.688212 - 1.0).abs() < 1e-7);
+    assert!((q.centroid_z_m * 1e3 / 74.597285 - 1.0).abs() < 1e-7);
+    assert!((q.i_yy_m4 * 1e8 / 2375.9251 - 1.0).abs() < 1e-7);
+    assert!((q.i_zz_m4 * 1e8 / 422.5331 - 1.0).abs() < 1e-7);
+    // J = 190.763 / 190.466 / 190.353 cm⁴ at 8 / 4 / 2 mm (P2), extrapolated 190.28 cm⁴ (the
+    // reviewer, printed polygon; the 5 µm of head width change J by ≈ 0.02 cm⁴): the
+    // warping-function FE is an upper bound on J, 6 mm Q9 within 0.3 %; z_s → 43.409 mm.
+    let j_cm4 = p.torsion_j_m4 * 1e8;
     assert!(
-        (p.torsion_j_m4 * 1e8 / 190.8 - 1.0).abs() < 3e-3,
-        "J = {} cm4",
-        p.torsion_j_m4 * 1e8
+        j_cm4 > 190.28 && j_cm4 / 190.28 - 1.0 < 3e-3,
+        "J = {j_cm4} cm4"
     );
     assert!(
-        (p.shear_centre_z_m * 1e3 - 43.4).abs() < 0.2,
+        (p.shear_centre_z_m * 1e3 - 43.409).abs() < 0.02,
         "z_s = {} mm",
         p.shear_centre_z_m * 1e3
     );
+    // Mass per metre 56.275 kg/m at 7850 kg/m³ (reviewer, printed polygon).
+    assert!((q.area_m2 * 7850.0 - 56.275).abs() < 1e-3);
     assert!(p.shear_centre_y_m.abs() < 1e-9);
 }
 

@@ -136,6 +136,43 @@ pub fn check_mesh_size(material: &Material, t_min_m: f64, h_m: f64, f_max_hz: f6
     Ok(())
 }
 
+/// The `n_modes` lowest in-plane cut-on (k = 0) frequencies (Hz) of `profile` meshed at `h_m`,
+/// pads on a rigid sleeper (section_fe.md §3.3, §3.6), without building a [`RailWfe`]: assembly
+/// and a subspace iteration ([`crate::linalg::sym_gen_lowest_eigvals`]). For the mesh-convergence
+/// study of the web-bending cut-on on fine meshes (§3.6, §7), where the dense eigenproblem of
+/// [`RailWfe::cut_on_frequencies_hz`] is too slow.
+pub fn in_plane_cut_ons_hz(
+    profile: &RailProfile,
+    material: &Material,
+    foundation: Option<&Foundation>,
+    h_m: f64,
+    n_modes: usize,
+) -> Result<Vec<f64>> {
+    material.validate()?;
+    if let Some(f) = foundation {
+        f.validate()?;
+    }
+    let mesh = profile.mesh(h_m)?;
+    let m = assembly::assemble(&mesh, material, 0.0);
+    let (ay, az) = foundation.map_or((0.0, 0.0), |f| f.pad_per_area_static());
+    let nb = m.n_b();
+    let kk = Mat::<f64>::from_fn(nb, nb, |i, j| {
+        m.k0_bb[(i, j)] + ay * m.pad_y[(i, j)] + az * m.pad_z[(i, j)]
+    });
+    let sigma = (2.0 * std::f64::consts::PI * 10.0f64).powi(2);
+    let vals = crate::linalg::sym_gen_lowest_eigvals(
+        &kk,
+        &m.m_bb,
+        sigma,
+        n_modes,
+        "in-plane cut-on stiffness",
+    )?;
+    Ok(vals
+        .iter()
+        .map(|&l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+        .collect())
+}
+
 /// M-orthonormalise `vecs` (columns) against each other (two-pass Gram–Schmidt), dropping
 /// vectors whose remaining norm is below 1e-8 of their initial norm (section_fe.md §3.4).
 fn m_orthonormal(vecs: &[Vec<f64>], m: &Mat<f64>) -> Mat<f64> {

@@ -29,7 +29,8 @@ pub struct RailProfile {
     pub foot_tip_thickness_m: f64,
     /// End of the foot top slope, lateral position (m). Assumed 18 mm.
     pub foot_slope_end_y_m: f64,
-    /// End of the foot top slope, height (m). Assumed 22.95 mm (≈1:5 slope).
+    /// End of the foot top slope, height (m). Assumed 22.95 mm (the foot top from (69.85, 9.45)
+    /// to (18, 22.95) mm rises 1:3.84, 14.6°).
     pub foot_slope_end_z_m: f64,
     /// Web bottom (top of the foot fillet chamfer) at the web face (m). Assumed 29.35 mm.
     pub web_bottom_z_m: f64,
@@ -39,7 +40,8 @@ pub struct RailProfile {
     pub head_fillet_y_m: f64,
     /// Head fillet chamfer end, height (m). Assumed 116.96 mm.
     pub head_fillet_z_m: f64,
-    /// Bottom of the vertical head side (m). Assumed 128.93 mm (1:2.75 head underside).
+    /// Bottom of the vertical head side (m). Assumed 128.93 mm (the head underside from (18,
+    /// 116.96) to (34.92, 128.93) mm rises 1:1.41, 35.3°).
     pub head_side_bottom_z_m: f64,
     /// Top of the vertical head side (m). Assumed 152.75 mm.
     pub head_side_top_z_m: f64,
