@@ -278,6 +278,39 @@ fn receptances_against_the_spec_wfe() {
 }
 
 #[test]
+fn patch_length_moves_only_the_real_part_of_h33() {
+    // Review D3 (independent P2 k-integral, h = 5 mm, 2000 Hz): H33 = 3.345e-10 − 2.947e-10i,
+    // 2.324e-10 − 2.936e-10i, 1.344e-10 − 2.924e-10i for a_x = 2.5, 5, 10 mm. The wave (imaginary)
+    // part is insensitive to a_x; the real part, the local compliance of the patch, falls by
+    // ≈ 1.0e-10 m/N per doubling of a_x (section_fe.md §4.2). Here (13 mm Q9, reduced basis):
+    // Im within 0.5 % of the reviewer's at every a_x; Re falls monotonically with a_x, but the
+    // coarse mesh under the ±8 mm patch and the basis (k ≤ 30 1/m) under-represent the local
+    // compliance as a_x shrinks: Re within 3 %, 8 %, 16 % of the reviewer's at a_x = 10, 5,
+    // 2.5 mm (measured 1.305, 2.158, 2.876e-10 m/N).
+    let w = default_wfe();
+    let reference = [
+        (0.0025, C64::new(3.345e-10, -2.947e-10), 0.16),
+        (0.005, C64::new(2.324e-10, -2.936e-10), 0.08),
+        (0.01, C64::new(1.344e-10, -2.924e-10), 0.03),
+    ];
+    let h: Vec<C64> = reference
+        .iter()
+        .map(|&(a, _, _)| w.receptance_with_patch_length(2000.0, a).unwrap().h33())
+        .collect();
+    for (ours, (a, r, tol_re)) in h.iter().zip(&reference) {
+        assert!(
+            (ours.im / r.im - 1.0).abs() < 5e-3,
+            "a_x = {a}: {ours} vs {r}"
+        );
+        assert!(
+            (ours.re / r.re - 1.0).abs() < *tol_re,
+            "a_x = {a}: {ours} vs {r}"
+        );
+    }
+    assert!(h[0].re > h[1].re && h[1].re > h[2].re, "{h:?}");
+}
+
+#[test]
 fn fingerprint_identifies_the_inputs() {
     let a = wfe(None, 0.01, 0.02);
     let b = wfe(None, 0.01, 0.02);

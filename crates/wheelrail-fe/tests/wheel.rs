@@ -104,62 +104,99 @@ fn clamped_circular_plate() {
     }
 }
 
+fn coach(n_max: usize, f_max_hz: f64, static_residual: bool, loss_factor: f64) -> WheelFe {
+    WheelFe::new(
+        WheelProfile::coach_920(),
+        steel(),
+        WheelOptions {
+            n_max,
+            f_max_hz,
+            static_residual,
+            loss_factor,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+}
+
 #[test]
-fn coach_wheel_modes_converge_and_receptance_is_passive() {
-    let coarse = WheelFe::new(
-        WheelProfile::coach_920(),
-        steel(),
-        WheelOptions {
-            n_max: 5,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    let fine = WheelFe::new(
-        WheelProfile::coach_920(),
-        steel(),
-        WheelOptions {
-            h_m: 0.02,
-            n_max: 5,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    // The lowest axial mode of each n (0 nodal circles) agrees to 1 % between 30 and 20 mm.
-    for n in 2..=5 {
-        let pick = |w: &WheelFe| {
-            w.modes()
-                .iter()
-                .find(|m| m.n == n && m.family == ModeFamily::Axial)
-                .map(|m| m.freq_hz)
-                .unwrap()
-        };
-        let (c, f) = (pick(&coarse), pick(&fine));
-        assert!(c >= f && (c / f - 1.0) < 0.01, "n = {n}: {c} vs {f}");
-    }
-    // Frequencies rise with n for the axial family (a check of the harmonic assembly).
-    let ax: Vec<f64> = (2..=5)
-        .map(|n| {
-            coarse
+fn coach_wheel_families_against_the_reviewers_fine_mesh() {
+    // Independent truth: the reviewer's axisymmetric Q9 of the same geometry at h = 7.5 mm
+    // (review of section_fe.md, D4), clamped bore. The default mesh (30 mm, two elements through
+    // the web) is an upper bound within 1.5 %; each family is labelled as the reviewer's shapes
+    // say: axial with 0 nodal circles, the (n,1) axial family with one nodal circle (the rim
+    // rotating about its circumferential axis), the radial family (rim U_r uniform).
+    let w = coach(5, 8000.0, false, 1e-3);
+    let axial0 = [
+        (0, 153.4),
+        (1, 103.5),
+        (2, 312.2),
+        (3, 884.9),
+        (4, 1624.4),
+        (5, 2454.1),
+    ];
+    let axial1 = [(2, 1484.3), (3, 1834.0), (4, 2332.5), (5, 2956.0)];
+    let radial = [(2, 1854.8), (3, 2475.3), (4, 3091.4), (5, 3709.8)];
+    for (list, family, circles) in [
+        (&axial0[..], ModeFamily::Axial, 0),
+        (&axial1[..], ModeFamily::Axial, 1),
+        (&radial[..], ModeFamily::Radial, usize::MAX),
+    ] {
+        for &(n, f_ref) in list {
+            let m = w
                 .modes()
                 .iter()
-                .find(|m| m.n == n && m.family == ModeFamily::Axial)
-                .unwrap()
-                .freq_hz
-        })
-        .collect();
-    assert!(ax.windows(2).all(|w| w[1] > w[0]), "{ax:?}");
-    // Receptance with damping: symmetric and passive.
-    let damped = WheelFe::new(
-        WheelProfile::coach_920(),
-        steel(),
-        WheelOptions {
-            n_max: 5,
-            loss_factor: 0.01,
-            ..Default::default()
-        },
-    )
-    .unwrap();
+                .filter(|m| m.n == n)
+                .min_by(|a, b| {
+                    (a.freq_hz / f_ref - 1.0)
+                        .abs()
+                        .total_cmp(&(b.freq_hz / f_ref - 1.0).abs())
+                })
+                .unwrap();
+            assert!(
+                m.freq_hz >= f_ref && m.freq_hz / f_ref - 1.0 < 0.015,
+                "n = {n}: {} vs {f_ref} Hz",
+                m.freq_hz
+            );
+            assert_eq!(m.family, family, "n = {n}, {} Hz", m.freq_hz);
+            if circles != usize::MAX {
+                assert_eq!(m.nodal_circles, circles, "n = {n}, {} Hz", m.freq_hz);
+            }
+        }
+    }
+}
+
+#[test]
+fn static_residual_makes_the_tread_receptance_converge_in_f_max() {
+    // Review D2: without the residual, H_zz at the tread grows with f_max (5–9 % per doubling in
+    // the review). With the residual static flexibility of the truncated modes (section_fe.md
+    // §5.3) the receptance at 100 Hz is independent of f_max to 1e-4 (the modes between 3 and
+    // 6 kHz respond at 100 Hz quasi-statically, to (f/f_m)² ≈ 1e-3 of their share), and with
+    // every mode kept the residual vanishes (Σ ψψᵀ/ω² = Pᵀ K⁻¹ P, 1e-8).
+    let h = |f_max: f64, res: bool| coach(3, f_max, res, 1e-3).receptance(100.0).unwrap().h;
+    let (a, b) = (h(3000.0, true), h(6000.0, true));
+    let (c, d) = (h(3000.0, false), h(6000.0, false));
+    for i in 0..3 {
+        let d = (a[i][i] - b[i][i]).norm() / b[i][i].norm();
+        assert!(d < 1e-4, "H{i}{i}: {d:e}");
+    }
+    assert!(
+        (c[1][1] - d[1][1]).norm() > 0.01 * d[1][1].norm(),
+        "without the residual"
+    );
+    let all = coach(3, 1e9, true, 1e-3);
+    let hz = all.receptance(100.0).unwrap().h;
+    for r in all.static_residual() {
+        for i in 0..3 {
+            assert!(r[i][i].abs() < 1e-8 * hz[i][i].norm(), "residual {r:?}");
+        }
+    }
+    assert!((hz[1][1] - b[1][1]).norm() < 1e-4 * b[1][1].norm());
+}
+
+#[test]
+fn coach_wheel_receptance_is_passive_and_symmetric() {
+    let damped = coach(5, 8000.0, true, 0.01);
     for f in [100.0, 500.0, 1000.0, 2000.0, 4000.0] {
         let r = damped.receptance(f).unwrap();
         for i in 0..3 {

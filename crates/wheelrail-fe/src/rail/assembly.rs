@@ -181,10 +181,24 @@ pub fn edges_on_line(mesh: &Mesh, axis: usize, value: f64) -> Vec<[usize; 3]> {
 /// divided by the patch width: the weights of a uniform unit traction over the patch
 /// (section_fe.md §4.2). Returns one weight per node.
 pub fn patch_weights(mesh: &Mesh, z_m: f64, y_c_m: f64, half_width_m: f64) -> Vec<f64> {
+    patch_weights_on(mesh, 1, z_m, y_c_m, half_width_m)
+}
+
+/// [`patch_weights`] on the boundary line where coordinate `axis` (0 or 1) equals `value`, the
+/// patch centred at `centre_m` of the other coordinate (the wheel tread r = R_w: axis 0,
+/// section_fe.md §5.2).
+pub fn patch_weights_on(
+    mesh: &Mesh,
+    axis: usize,
+    value: f64,
+    centre_m: f64,
+    half_width_m: f64,
+) -> Vec<f64> {
+    let along = 1 - axis.min(1);
     let mut w = vec![0.0; mesh.n_nodes()];
-    let (lo, hi) = (y_c_m - half_width_m, y_c_m + half_width_m);
-    for ed in edges_on_line(mesh, 1, z_m) {
-        let (y0, y2) = (mesh.nodes[ed[0]][0], mesh.nodes[ed[2]][0]);
+    let (lo, hi) = (centre_m - half_width_m, centre_m + half_width_m);
+    for ed in edges_on_line(mesh, axis, value) {
+        let (y0, y2) = (mesh.nodes[ed[0]][along], mesh.nodes[ed[2]][along]);
         // y is linear in the edge parameter t ∈ [−1, 1] (straight edge, mid node centred).
         let (ya, yb) = (y0.min(y2), y0.max(y2));
         let (s, e) = (lo.max(ya), hi.min(yb));

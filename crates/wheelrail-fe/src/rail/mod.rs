@@ -480,6 +480,23 @@ impl RailWfe {
         })
     }
 
+    /// The receptance at R with the patch half-length along the rail `a_x_m` instead of the
+    /// option's (section_fe.md §4.2, the sensitivity of H33 to a_x, review D3).
+    pub fn receptance_with_patch_length(
+        &self,
+        freq_hz: f64,
+        a_x_m: f64,
+    ) -> Result<RailheadReceptance> {
+        non_negative("a_x_m", a_x_m)?;
+        let waves = self.waves(freq_hz)?;
+        let h = self.solver.receptance(&waves, a_x_m)?;
+        Ok(RailheadReceptance {
+            freq_hz,
+            y_c_m: 0.0,
+            h,
+        })
+    }
+
     /// The receptance with the load patch centred at y_c (m) (section_fe.md §4.1).
     pub fn receptance_at(&self, freq_hz: f64, y_c_m: f64) -> Result<RailheadReceptance> {
         let limit = self.profile.head_width_m / 2.0

@@ -94,6 +94,22 @@ pub fn harmonic_modes(
     fixed: &[usize],
     f_max_hz: f64,
 ) -> Result<(Vec<f64>, Mat<f64>)> {
+    let (f, s, _) = harmonic_modes_and_residual(mesh, mat, n, fixed, f_max_hz, None)?;
+    Ok((f, s))
+}
+
+/// [`harmonic_modes`], and for load/observation vectors `loads` (columns on all 3 × n_nodes
+/// DOFs) the residual static flexibility of the modes above `f_max_hz` (section_fe.md §5.3):
+/// R = Pᵀ K_n⁻¹ P − Σ_{f_m ≤ f_max} (Pᵀψ_m)(Pᵀψ_m)ᵀ / ω_m² on the free DOFs (K_n must then be
+/// positive definite: a clamped bore).
+pub fn harmonic_modes_and_residual(
+    mesh: &Mesh,
+    mat: &Material,
+    n: usize,
+    fixed: &[usize],
+    f_max_hz: f64,
+    loads: Option<&Mat<f64>>,
+) -> Result<(Vec<f64>, Mat<f64>, Option<Mat<f64>>)> {
     if let Some(p) = mesh.nodes.iter().find(|p| p[0] < 0.0) {
         return Err(FeError::InvalidParameter {
             name: "wheel mesh radius",
@@ -124,5 +140,25 @@ pub fn harmonic_modes(
     let shapes = Mat::<f64>::from_fn(ndof, freqs.len(), |i, c| {
         free.binary_search(&i).map_or(0.0, |p| vecs[(p, c)])
     });
-    Ok((freqs, shapes))
+    let residual = match loads {
+        None => None,
+        Some(p) => {
+            let nl = p.ncols();
+            let pf = Mat::<f64>::from_fn(nf, nl, |i, j| p[(free[i], j)]);
+            let mut x = pf.clone();
+            crate::linalg::spd_solve(&kf, &mut x, "wheel stiffness (clamped bore)")?;
+            let mut r = pf.transpose() * &x;
+            let q = shapes.transpose() * p;
+            for (c, &f) in freqs.iter().enumerate() {
+                let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
+                for i in 0..nl {
+                    for j in 0..nl {
+                        r[(i, j)] -= q[(c, i)] * q[(c, j)] / w2;
+                    }
+                }
+            }
+            Some(r)
+        }
+    };
+    Ok((freqs, shapes, residual))
 }

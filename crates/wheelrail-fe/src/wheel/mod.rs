@@ -36,6 +36,15 @@ pub struct WheelOptions {
     pub hub: HubCondition,
     /// Modal (hysteretic) loss factor η_w. Default 1e-3.
     pub loss_factor: f64,
+    /// Half-width of the contact patch across the tread, axially (m) (section_fe.md §5.2).
+    /// Default 8 mm, the rail's patch (§4.2).
+    pub patch_half_width_m: f64,
+    /// Half-length of the contact patch along the tread, circumferentially (m) (§5.2). Default
+    /// 5 mm, the rail's a_x (§4.2).
+    pub patch_half_length_m: f64,
+    /// Add the residual static flexibility of the modes above f_max in each harmonic n ≤ n_max
+    /// (section_fe.md §5.3). Default true; requires the clamped bore (ignored for a free wheel).
+    pub static_residual: bool,
 }
 
 impl Default for WheelOptions {
@@ -46,6 +55,9 @@ impl Default for WheelOptions {
             f_max_hz: 8000.0,
             hub: HubCondition::ClampedBore,
             loss_factor: 1e-3,
+            patch_half_width_m: 0.008,
+            patch_half_length_m: 0.005,
+            static_residual: true,
         }
     }
 }
@@ -98,18 +110,9 @@ pub struct WheelFe {
     options: WheelOptions,
     mesh: Mesh,
     modes: Vec<WheelMode>,
-}
-
-/// Interpolation weights of the point (r, a) on the boundary r = `r_m` (3 nodes and weights).
-fn boundary_point(mesh: &Mesh, r_m: f64, a_m: f64) -> Option<([usize; 3], [f64; 3])> {
-    for ed in crate::rail::assembly::edges_on_line(mesh, 0, r_m) {
-        let (a0, a2) = (mesh.nodes[ed[0]][1], mesh.nodes[ed[2]][1]);
-        if a_m >= a0.min(a2) - GEOMETRY_TOL_M && a_m <= a0.max(a2) + GEOMETRY_TOL_M {
-            let t = -1.0 + 2.0 * (a_m - a0) / (a2 - a0);
-            return Some((ed, [0.5 * t * (t - 1.0), 1.0 - t * t, 0.5 * t * (t + 1.0)]));
-        }
-    }
-    None
+    /// Per harmonic n, the residual static flexibility of the truncated modes in the contact
+    /// frame, including the patch factor s_n² (section_fe.md §5.3); zero if not computed.
+    residual: Vec<[[f64; 3]; 3]>,
 }
 
 impl WheelFe {
@@ -130,13 +133,31 @@ impl WheelFe {
                 .flat_map(|(i, _)| [3 * i, 3 * i + 1, 3 * i + 2])
                 .collect(),
         };
-        let contact = boundary_point(&mesh, profile.tread_radius_m, profile.contact_a_m).ok_or(
-            FeError::InvalidParameter {
-                name: "wheel.contact_a_m",
-                value: profile.contact_a_m,
-                allowed: "on the tread".into(),
-            },
-        )?;
+        positive("wheel.patch_half_width_m", options.patch_half_width_m)?;
+        non_negative("wheel.patch_half_length_m", options.patch_half_length_m)?;
+        let tread_end_m = profile.rim_width_m - profile.flange_thickness_m;
+        let (c_lo, c_hi) = (
+            profile.contact_a_m - options.patch_half_width_m,
+            profile.contact_a_m + options.patch_half_width_m,
+        );
+        if c_lo < 0.0 || c_hi > tread_end_m {
+            return Err(FeError::InvalidParameter {
+                name: "wheel.patch_half_width_m",
+                value: options.patch_half_width_m,
+                allowed: format!(
+                    "the patch a_C ± b within the tread [0, {tread_end_m}] m (a_C = {} m)",
+                    profile.contact_a_m
+                ),
+            });
+        }
+        // Uniform unit traction over the tread patch |a − a_C| ≤ b (section_fe.md §5.2).
+        let patch = crate::rail::assembly::patch_weights_on(
+            &mesh,
+            0,
+            profile.tread_radius_m,
+            profile.contact_a_m,
+            options.patch_half_width_m,
+        );
         // Rim section centroid and polar moment for the roll (section_fe.md §5.2).
         let (mut ar, mut sr, mut sa) = (0.0, 0.0, 0.0);
         for e in 0..mesh.elements.len() {
@@ -172,21 +193,66 @@ impl WheelFe {
                 }
             }
         }
-        // Web centre line nodes, ordered by r.
+        // Web mid-line continued through the rim to the tread, ordered by r (nodal circles,
+        // section_fe.md §5.2).
         let mut web_line: Vec<usize> = (0..mesh.n_nodes())
             .filter(|&i| {
                 let p = mesh.nodes[i];
-                (p[1] - profile.web_centre_a_m).abs() < 0.26 * profile.web_thickness_m
+                (p[1] - profile.web_centre_a_m).abs() < GEOMETRY_TOL_M
                     && p[0] > profile.hub_radius_m
-                    && p[0] < profile.tread_radius_m - profile.rim_depth_m
+                    && p[0] <= profile.tread_radius_m + GEOMETRY_TOL_M
             })
             .collect();
+        // Lumped kinetic-energy weights of the web nodes, ∫ N_i r dA (§5.2).
+        let mut web_w = vec![0.0f64; mesh.n_nodes()];
+        for e in 0..mesh.elements.len() {
+            if mesh.element_region[e] == profile::REGION_WEB {
+                let conn = mesh.elements[e];
+                for qp in quad_points(&mesh.element_coords(e)) {
+                    for i in 0..9 {
+                        web_w[conn[i]] += qp.w * qp.n[i] * qp.y;
+                    }
+                }
+            }
+        }
         web_line.sort_by(|&a, &b| mesh.nodes[a][0].total_cmp(&mesh.nodes[b][0]));
-        let per_n: Vec<Result<Vec<WheelMode>>> = (0..=options.n_max)
+        // Load/observation vectors (y: U_a patch, z: U_r patch, β: rim roll), §5.2–5.3.
+        let nd = 3 * mesh.n_nodes();
+        let loads = faer::Mat::<f64>::from_fn(nd, 3, |d, j| {
+            let (i, c) = (d / 3, d % 3);
+            match (j, c) {
+                (0, 2) | (1, 0) => patch[i],
+                (2, 0) => roll_w[i][0] / ip,
+                (2, 2) => roll_w[i][1] / ip,
+                _ => 0.0,
+            }
+        });
+        let with_residual =
+            options.static_residual && matches!(options.hub, HubCondition::ClampedBore);
+        type PerN = (Vec<WheelMode>, [[f64; 3]; 3]);
+        let per_n: Vec<Result<PerN>> = (0..=options.n_max)
             .into_par_iter()
             .map(|n| {
-                let (freqs, shapes) =
-                    axisymmetric::harmonic_modes(&mesh, &material, n, &fixed, options.f_max_hz)?;
+                let (freqs, shapes, residual) = axisymmetric::harmonic_modes_and_residual(
+                    &mesh,
+                    &material,
+                    n,
+                    &fixed,
+                    options.f_max_hz,
+                    with_residual.then_some(&loads),
+                )?;
+                // Circumferential patch factor s_n = sin(n a_x/R)/(n a_x/R) (load and
+                // observation averaged over |Rθ| ≤ a_x, section_fe.md §5.3).
+                let arg = n as f64 * options.patch_half_length_m / profile.tread_radius_m;
+                let s_n = if arg == 0.0 { 1.0 } else { arg.sin() / arg };
+                let mut res = [[0.0f64; 3]; 3];
+                if let Some(r) = &residual {
+                    for (i, row) in res.iter_mut().enumerate() {
+                        for (j, v) in row.iter_mut().enumerate() {
+                            *v = s_n * s_n * 0.5 * (r[(i, j)] + r[(j, i)]);
+                        }
+                    }
+                }
                 let mut out = Vec::new();
                 for (c, &f) in freqs.iter().enumerate() {
                     if f < 1.0 {
@@ -202,12 +268,16 @@ impl WheelFe {
                         })
                         .collect();
                     let (mut er, mut et, mut ea) = (0.0, 0.0, 0.0);
+                    let (mut wr, mut wt, mut wa) = (0.0, 0.0, 0.0);
                     for (i, s) in shape.iter().enumerate() {
                         if rim_nodes[i] {
                             er += s[0] * s[0];
                             et += s[1] * s[1];
                             ea += s[2] * s[2];
                         }
+                        wr += web_w[i] * s[0] * s[0];
+                        wt += web_w[i] * s[1] * s[1];
+                        wa += web_w[i] * s[2] * s[2];
                     }
                     let beta: f64 = shape
                         .iter()
@@ -215,28 +285,32 @@ impl WheelFe {
                         .map(|(s, w)| w[0] * s[0] + w[1] * s[2])
                         .sum::<f64>()
                         / ip;
-                    // Rim-centroid translations (area means) and the roll, for the family.
-                    let (mut ur, mut ua) = (0.0, 0.0);
-                    for (i, s) in shape.iter().enumerate() {
-                        ur += rim_mean_w[i] * s[0];
-                        ua += rim_mean_w[i] * s[2];
-                    }
-                    let out_of_plane = ua.abs().max(beta.abs() * (ip / ar).sqrt());
+                    // Family by the kinetic energy of the web: axial if its U_a part exceeds
+                    // the (U_r, U_θ) part (review D4); circumferential if U_θ dominates the rim.
                     let family = if et > er + ea {
                         ModeFamily::Circumferential
-                    } else if out_of_plane > ur.abs() {
+                    } else if wa > wr + wt {
                         ModeFamily::Axial
                     } else {
                         ModeFamily::Radial
                     };
-                    let vals: Vec<f64> = web_line.iter().map(|&i| shape[i][2]).collect();
+                    // The family's dominant component along the line (U_a axial, U_r radial,
+                    // U_θ circumferential).
+                    let comp = match family {
+                        ModeFamily::Axial => 2,
+                        ModeFamily::Radial => 0,
+                        ModeFamily::Circumferential => 1,
+                    };
+                    let vals: Vec<f64> = web_line.iter().map(|&i| shape[i][comp]).collect();
                     let vmax = vals.iter().fold(0.0f64, |m, v| m.max(v.abs()));
                     let sig: Vec<f64> =
                         vals.into_iter().filter(|v| v.abs() > 0.05 * vmax).collect();
                     let nodal_circles = sig.windows(2).filter(|w| w[0] * w[1] < 0.0).count();
-                    let (ed, l) = contact;
-                    let uy: f64 = (0..3).map(|j| l[j] * shape[ed[j]][2]).sum();
-                    let uz: f64 = (0..3).map(|j| l[j] * shape[ed[j]][0]).sum();
+                    let uy: f64 =
+                        s_n * (0..nd).map(|d| loads[(d, 0)] * shapes[(d, c)]).sum::<f64>();
+                    let uz: f64 =
+                        s_n * (0..nd).map(|d| loads[(d, 1)] * shapes[(d, c)]).sum::<f64>();
+                    let beta = s_n * beta;
                     out.push(WheelMode {
                         n,
                         freq_hz: f,
@@ -246,12 +320,15 @@ impl WheelFe {
                         contact: [uy, uz, beta],
                     });
                 }
-                Ok(out)
+                Ok((out, res))
             })
             .collect();
         let mut modes = Vec::new();
+        let mut residual = Vec::new();
         for r in per_n {
-            modes.extend(r?);
+            let (m, res) = r?;
+            modes.extend(m);
+            residual.push(res);
         }
         Ok(Self {
             profile,
@@ -259,6 +336,7 @@ impl WheelFe {
             options,
             mesh,
             modes,
+            residual,
         })
     }
 
@@ -277,7 +355,14 @@ impl WheelFe {
         &self.profile
     }
 
-    /// Receptance in the contact frame by the modal sum (section_fe.md §5.3).
+    /// Per harmonic n = 0…n_max, the residual static flexibility of the modes above f_max in the
+    /// contact frame (m/N, rad/N, rad/(N m)), patch factor included (section_fe.md §5.3).
+    pub fn static_residual(&self) -> &[[[f64; 3]; 3]] {
+        &self.residual
+    }
+
+    /// Receptance in the contact frame by the modal sum plus the static residual (section_fe.md
+    /// §5.3).
     pub fn receptance(&self, freq_hz: f64) -> Result<WheelReceptance> {
         positive("freq_hz", freq_hz)?;
         let w2 = (2.0 * std::f64::consts::PI * freq_hz).powi(2);
@@ -289,6 +374,14 @@ impl WheelFe {
             for i in 0..3 {
                 for j in 0..3 {
                     h[i][j] += m.contact[i] * m.contact[j] / d;
+                }
+            }
+        }
+        // Quasi-static residual of the modes above f_max, hysteretic like the modes (§5.3).
+        for r in &self.residual {
+            for i in 0..3 {
+                for j in 0..3 {
+                    h[i][j] += r[i][j] / c;
                 }
             }
         }
@@ -310,9 +403,16 @@ impl WheelFe {
             h.f64(v);
         }
         let o = &self.options;
-        for v in [o.h_m, o.f_max_hz, o.loss_factor] {
+        for v in [
+            o.h_m,
+            o.f_max_hz,
+            o.loss_factor,
+            o.patch_half_width_m,
+            o.patch_half_length_m,
+        ] {
             h.f64(v);
         }
+        h.u64(o.static_residual as u64);
         h.u64(o.n_max as u64);
         h.u64(matches!(o.hub, HubCondition::Free) as u64);
         h.0

@@ -131,7 +131,9 @@ impl WheelProfile {
             p.web_centre_a_m + p.hub_length_m / 2.0,
         );
         let n_rim = div(p.rim_depth_m).max(2);
-        let n_web_t = div(p.web_thickness_m);
+        // At least two elements through the web (review D4: one Q9 is too stiff in the umbrella
+        // and rocking modes).
+        let n_web_t = div(p.web_thickness_m).max(2);
         let n_web_r = div(r_rim - p.hub_radius_m).max(2);
         let n_hub = div(p.hub_radius_m - p.bore_radius_m);
         // Block with corners (r0, a0), (r1, a0), (r1, a1), (r0, a1): counter-clockwise in (r, a).
