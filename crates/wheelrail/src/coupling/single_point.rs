@@ -13,7 +13,7 @@ use crate::contact::{LinearisedLaw, SteadyForces};
 use crate::coupling::point::ContactPoint;
 use crate::geometry::ConformalGeometry;
 use crate::numerics::laplace_s;
-use crate::numerics::linalg::{mat_vec, solve_identity_tail};
+use crate::numerics::linalg::{mat_vec, Lu};
 use crate::params::{CouplingForm, CouplingOptions, Model};
 use crate::wear::power::{fluctuating_power_w, power_terms};
 use crate::{Error, Result};
@@ -436,8 +436,8 @@ impl SinglePoint {
         b
     }
 
-    /// Solve at `freq_hz` for each of M inputs with one factorisation, on the stack
-    /// (rows 5–7 are the explicit law, identity on Q′: the 5×5 Schur complement is solved).
+    /// Solve at `freq_hz` for each of M inputs with one factorisation, on the stack (the
+    /// loop condensed to the 3×3 system in the rail's u = [w2, w3, φ], coupling.md §2.7).
     pub fn solve<const M: usize>(
         &self,
         freq_hz: f64,
@@ -446,16 +446,105 @@ impl SinglePoint {
         inputs: &[Input; M],
     ) -> Result<[Response; M]> {
         let s = laplace_s(freq_hz);
-        let a = self.system(s, h_r, law);
-        let rhs = inputs.map(|inp| {
-            let b = self.rhs(&inp);
-            [b[0], b[1], b[2], b[3], b[4]]
-        });
-        let xs = solve_identity_tail::<N, 5, M>(&a, &rhs).ok_or(Error::Singular {
-            what: "single-point closed loop",
-            freq_hz,
-        })?;
+        let xs = self
+            .solve_condensed(s, h_r, law, inputs)
+            .ok_or(Error::Singular {
+                what: "single-point closed loop",
+                freq_hz,
+            })?;
         Ok(xs.map(|x| self.response(s, x)))
+    }
+
+    /// The solutions x of A(s)·x = b for M inputs, by the exact condensation of the
+    /// explicit rows 3–7 onto the rail's u = [w2, w3, φ] (coupling.md §2.7):
+    /// θ = a3·u + θ0, P′ = n4·u + P0′, Q′ = S(Ξ_u u + Ξ_θ θ) + p P′, then
+    /// (I − H_R G) u = H_R L_e e0 with G = L_u + L_e E, one 3×3 LU for all inputs.
+    /// `None` when that 3×3 matrix (det A = its determinant) is numerically singular.
+    /// Equal to the LU solve of [`SinglePoint::system`] to rounding (tested).
+    pub fn solve_condensed<const M: usize>(
+        &self,
+        s: Complex64,
+        h_r: &[[Complex64; 3]; 3],
+        law: &LinearisedLaw,
+        inputs: &[Input; M],
+    ) -> Option<[[Complex64; N]; M]> {
+        let (sa, ca) = self.point.point.alpha_rad.sin_cos();
+        let rho = self.point.profile_radius_m;
+        let k = self.conformity;
+        let lf = &self.maps.load;
+        let xi = self.maps.creep(s);
+        // row 3: θ = a3·u + Kψ (a3 = 0 and θ ≡ 0 with the contact point locked)
+        let a3 = if self.fixed_contact {
+            [Z; 3]
+        } else {
+            [re(k * ca / rho), re(k * sa / rho), re(-k * ca)]
+        };
+        // row 4: P′ = n4·u + k_H Δ (n4 = minus the left-hand coefficients)
+        let nrow = self.point.normal_approach_row(self.hertz_stiffness_n_per_m);
+        let n4 = nrow.map(|v| re(-v));
+        // rows 5–7: Q′ = SΞ_u u + SΞ_θ θ + p P′; sx = S·Ξ on the columns w2, w3, φ, θ
+        let mut sx = [[Z; 4]; 3];
+        for (i, row) in sx.iter_mut().enumerate() {
+            for (c, &j) in CREEP_COLS.iter().enumerate() {
+                row[c] = (0..3).map(|m| law.s_matrix[i][m] * xi[m][j]).sum();
+            }
+        }
+        // E: e = E u + e0 for e = [θ, P′, Q′x, Q′y, M′z]
+        let mut e = [[Z; 3]; 5];
+        e[0] = a3;
+        e[1] = n4;
+        for i in 0..3 {
+            for c in 0..3 {
+                e[2 + i][c] = sx[i][c] + sx[i][3] * a3[c] + law.load_term[i] * n4[c];
+            }
+        }
+        // G = L_u + L_e E (L_f is zero in the Q′x and M′z columns: §1)
+        let mut g = [[Z; 3]; 3];
+        for (gi, li) in g.iter_mut().zip(lf.iter()) {
+            for c in 0..3 {
+                gi[c] = li[c]
+                    + li[idx::THETA] * e[0][c]
+                    + li[idx::P] * e[1][c]
+                    + li[idx::QY] * e[3][c];
+            }
+        }
+        // C = I − H_R G
+        let mut cm = [[Z; 3]; 3];
+        for i in 0..3 {
+            for c in 0..3 {
+                let hg: Complex64 = (0..3).map(|m| h_r[i][m] * g[m][c]).sum();
+                cm[i][c] = if i == c { re(1.0) - hg } else { -hg };
+            }
+        }
+        let lu = Lu::new(cm)?;
+        Some(inputs.map(|inp| {
+            let theta0 = if self.fixed_contact {
+                Z
+            } else {
+                inp.rotation_rad * k
+            };
+            let p_in = inp.displacement_m * self.hertz_stiffness_n_per_m;
+            let e0: [Complex64; 5] = [
+                theta0,
+                p_in,
+                sx[0][3] * theta0 + law.load_term[0] * p_in,
+                sx[1][3] * theta0 + law.load_term[1] * p_in,
+                sx[2][3] * theta0 + law.load_term[2] * p_in,
+            ];
+            // right-hand side H_R L_e e0
+            let f0 = [0, 1, 2].map(|i| {
+                lf[i][idx::THETA] * e0[0] + lf[i][idx::P] * e0[1] + lf[i][idx::QY] * e0[3]
+            });
+            let b = [0, 1, 2].map(|i| (0..3).map(|m| h_r[i][m] * f0[m]).sum());
+            let u = lu.solve(&b);
+            let e_cols = [idx::THETA, idx::P, idx::QX, idx::QY, idx::MZ];
+            let mut x = [Z; N];
+            x[..3].copy_from_slice(&u);
+            for (r, &j) in e_cols.iter().enumerate() {
+                x[j] = e0[r] + e[r][0] * u[0] + e[r][1] * u[1] + e[r][2] * u[2];
+            }
+            x
+        }))
     }
 
     /// Derived outputs of a solution x at s (coupling.md §2.5, §4).
