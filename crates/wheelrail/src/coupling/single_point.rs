@@ -446,13 +446,14 @@ impl SinglePoint {
         inputs: &[Input; M],
     ) -> Result<[Response; M]> {
         let s = laplace_s(freq_hz);
+        let xi = self.maps.creep(s);
         let xs = self
-            .solve_condensed(s, h_r, law, inputs)
+            .condensed(&xi, h_r, law, inputs)
             .ok_or(Error::Singular {
                 what: "single-point closed loop",
                 freq_hz,
             })?;
-        Ok(xs.map(|x| self.response(s, x)))
+        Ok(xs.map(|x| self.response_with(&xi, x)))
     }
 
     /// The solutions x of A(s)·x = b for M inputs, by the exact condensation of the
@@ -468,11 +469,21 @@ impl SinglePoint {
         law: &LinearisedLaw,
         inputs: &[Input; M],
     ) -> Option<[[Complex64; N]; M]> {
+        self.condensed(&self.maps.creep(s), h_r, law, inputs)
+    }
+
+    /// [`SinglePoint::solve_condensed`] with the creepage map Ξ(s) given.
+    fn condensed<const M: usize>(
+        &self,
+        xi: &[[Complex64; N]; 3],
+        h_r: &[[Complex64; 3]; 3],
+        law: &LinearisedLaw,
+        inputs: &[Input; M],
+    ) -> Option<[[Complex64; N]; M]> {
         let (sa, ca) = self.point.point.alpha_rad.sin_cos();
         let rho = self.point.profile_radius_m;
         let k = self.conformity;
         let lf = &self.maps.load;
-        let xi = self.maps.creep(s);
         // row 3: θ = a3·u + Kψ (a3 = 0 and θ ≡ 0 with the contact point locked)
         let a3 = if self.fixed_contact {
             [Z; 3]
@@ -483,10 +494,11 @@ impl SinglePoint {
         let nrow = self.point.normal_approach_row(self.hertz_stiffness_n_per_m);
         let n4 = nrow.map(|v| re(-v));
         // rows 5–7: Q′ = SΞ_u u + SΞ_θ θ + p P′; sx = S·Ξ on the columns w2, w3, φ, θ
+        let sm = &law.s_matrix;
         let mut sx = [[Z; 4]; 3];
         for (i, row) in sx.iter_mut().enumerate() {
             for (c, &j) in CREEP_COLS.iter().enumerate() {
-                row[c] = (0..3).map(|m| law.s_matrix[i][m] * xi[m][j]).sum();
+                row[c] = sm[i][0] * xi[0][j] + sm[i][1] * xi[1][j] + sm[i][2] * xi[2][j];
             }
         }
         // E: e = E u + e0 for e = [θ, P′, Q′x, Q′y, M′z]
@@ -512,7 +524,7 @@ impl SinglePoint {
         let mut cm = [[Z; 3]; 3];
         for i in 0..3 {
             for c in 0..3 {
-                let hg: Complex64 = (0..3).map(|m| h_r[i][m] * g[m][c]).sum();
+                let hg = h_r[i][0] * g[0][c] + h_r[i][1] * g[1][c] + h_r[i][2] * g[2][c];
                 cm[i][c] = if i == c { re(1.0) - hg } else { -hg };
             }
         }
@@ -535,7 +547,7 @@ impl SinglePoint {
             let f0 = [0, 1, 2].map(|i| {
                 lf[i][idx::THETA] * e0[0] + lf[i][idx::P] * e0[1] + lf[i][idx::QY] * e0[3]
             });
-            let b = [0, 1, 2].map(|i| (0..3).map(|m| h_r[i][m] * f0[m]).sum());
+            let b = [0, 1, 2].map(|i| h_r[i][0] * f0[0] + h_r[i][1] * f0[1] + h_r[i][2] * f0[2]);
             let u = lu.solve(&b);
             let e_cols = [idx::THETA, idx::P, idx::QX, idx::QY, idx::MZ];
             let mut x = [Z; N];
@@ -549,10 +561,29 @@ impl SinglePoint {
 
     /// Derived outputs of a solution x at s (coupling.md §2.5, §4).
     pub fn response(&self, s: Complex64, x: [Complex64; N]) -> Response {
-        let xi = self.maps.creep(s);
+        self.response_with(&self.maps.creep(s), x)
+    }
+
+    /// [`SinglePoint::response`] with the creepage map Ξ(s) given.
+    fn response_with(&self, xi: &[[Complex64; N]; 3], x: [Complex64; N]) -> Response {
         let lf = &self.maps.load;
-        let creepage = [0, 1, 2].map(|i| CREEP_COLS.iter().map(|&j| xi[i][j] * x[j]).sum());
-        let rail_load = [0, 1, 2].map(|i| LOAD_COLS.iter().map(|&j| lf[i][j] * x[j]).sum());
+        // written out (the same left-to-right sums as over CREEP_COLS and LOAD_COLS)
+        let creepage = [0, 1, 2].map(|i| {
+            let r = &xi[i];
+            r[idx::W2] * x[idx::W2]
+                + r[idx::W3] * x[idx::W3]
+                + r[idx::PHI] * x[idx::PHI]
+                + r[idx::THETA] * x[idx::THETA]
+        });
+        let rail_load = [0, 1, 2].map(|i| {
+            let r = &lf[i];
+            r[idx::W2] * x[idx::W2]
+                + r[idx::W3] * x[idx::W3]
+                + r[idx::PHI] * x[idx::PHI]
+                + r[idx::THETA] * x[idx::THETA]
+                + r[idx::P] * x[idx::P]
+                + r[idx::QY] * x[idx::QY]
+        });
         let st = &self.steady;
         let w_terms = power_terms(
             self.speed_m_s,
