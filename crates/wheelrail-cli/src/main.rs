@@ -56,6 +56,8 @@ enum Command {
     Reproduce(commands::reproduce::ReproduceCmd),
     /// Vary deck keys over a grid (parallel, resumable, shardable); `sweep merge DIR` joins shards.
     Sweep(commands::sweep::SweepCmd),
+    /// Serve the model live in the browser: sliders, Fig 2 panels, the growth map, and a JSON API.
+    Explore(commands::explore::ExploreCmd),
 }
 
 /// The error of every command: the I/O boundary's one error type, with its exit code
@@ -88,6 +90,7 @@ fn main() -> ExitCode {
         Command::Stability(c) => c.run(&cli.deck),
         Command::Reproduce(c) => c.run(&cli.deck),
         Command::Sweep(c) => c.run(&cli.deck),
+        Command::Explore(c) => c.run(&cli.deck),
     };
     exit_code(result.and_then(|()| output::flush_stdout()))
 }

@@ -3,6 +3,7 @@
 pub mod contact;
 pub mod creep;
 pub mod deck;
+pub mod explore;
 pub mod receptance;
 pub mod reproduce;
 pub mod response;

@@ -4,6 +4,7 @@
 
 pub mod contact;
 pub mod creep;
+pub mod explore;
 pub mod quantity;
 pub mod receptance;
 pub mod response;
@@ -12,6 +13,7 @@ pub mod wear;
 
 pub use contact::ContactSummary;
 pub use creep::{creep_json, law_json};
+pub use explore::{growth_map_json, schema_json};
 pub use receptance::receptance_json;
 pub use response::{compute, response_json, sweep_rows, ResponseSet, Series};
 pub use stability::{analyse, stability_json, stability_rows, sweep_cases, StabilityRow};
