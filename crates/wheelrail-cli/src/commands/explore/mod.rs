@@ -4,8 +4,8 @@
 //!
 //! Routes: `GET /` (the page), `GET /assets/NAME` (embedded files), `GET /api/schema` (the
 //! deck schema, for the page's controls), `POST /api/<command>` ([`api::COMMANDS`]).
-//! Limits: request bodies up to [`MAX_BODY_BYTES`] (413 beyond), at most
-//! [`RATE_PER_S`] API requests per second on average with bursts of [`RATE_BURST`] (429
+//! Limits: request bodies up to [`MAX_BODY_BYTES`] (413 beyond), at most `--rate` API
+//! requests per second on average (default [`RATE_PER_S`]) with bursts of twice that (429
 //! beyond), grids as in [`api`].
 
 pub mod api;
@@ -24,10 +24,8 @@ use crate::{CliError, DeckArgs};
 
 /// Largest request body (bytes).
 pub const MAX_BODY_BYTES: usize = 1 << 20;
-/// Sustained API request rate (per second).
+/// Default sustained API request rate (per second); bursts of twice this pass.
 pub const RATE_PER_S: f64 = 100.0;
-/// Burst of API requests above the sustained rate.
-pub const RATE_BURST: f64 = 200.0;
 /// Worker threads answering requests (each computation also uses rayon's pool).
 const WORKERS: usize = 4;
 
@@ -43,17 +41,26 @@ pub struct ExploreCmd {
     /// Open the page in the default browser (xdg-open).
     #[arg(long)]
     open: bool,
+    /// API requests per second allowed on average (bursts of twice this; 429 beyond).
+    #[arg(long, default_value_t = RATE_PER_S)]
+    rate: f64,
 }
 
 /// A token bucket shared by the workers.
 struct Limiter {
+    /// Tokens per second.
+    rate: f64,
+    /// Bucket size.
+    burst: f64,
     state: Mutex<(f64, Instant)>,
 }
 
 impl Limiter {
-    fn new() -> Self {
+    fn new(rate: f64) -> Self {
         Limiter {
-            state: Mutex::new((RATE_BURST, Instant::now())),
+            rate,
+            burst: 2.0 * rate,
+            state: Mutex::new((2.0 * rate, Instant::now())),
         }
     }
 
@@ -63,8 +70,8 @@ impl Limiter {
             return true;
         };
         let now = Instant::now();
-        let refill = now.duration_since(s.1).as_secs_f64() * RATE_PER_S;
-        s.0 = (s.0 + refill).min(RATE_BURST);
+        let refill = now.duration_since(s.1).as_secs_f64() * self.rate;
+        s.0 = (s.0 + refill).min(self.burst);
         s.1 = now;
         if s.0 >= 1.0 {
             s.0 -= 1.0;
@@ -82,6 +89,12 @@ impl ExploreCmd {
             return Err(CliError::Usage(
                 "explore: --deck, --preset and --set do not apply; the page sets the deck (or put it in the URL)".into(),
             ));
+        }
+        if !(self.rate.is_finite() && self.rate >= 1.0) {
+            return Err(CliError::Usage(format!(
+                "--rate {} must be a finite number ≥ 1 (requests per second)",
+                self.rate
+            )));
         }
         let ip: IpAddr = self.host.parse().map_err(|_| {
             CliError::Usage(format!(
@@ -123,7 +136,7 @@ impl ExploreCmd {
                 errln!("warning: cannot open a browser ({e}); open {url}");
             }
         }
-        let limiter = Arc::new(Limiter::new());
+        let limiter = Arc::new(Limiter::new(self.rate));
         let workers: Vec<_> = (0..WORKERS)
             .map(|_| {
                 let (server, stop, limiter) = (server.clone(), stop.clone(), limiter.clone());
@@ -202,7 +215,8 @@ fn serve(mut rq: tiny_http::Request, limiter: &Limiter) {
                 429,
                 JSON,
                 error_body(&format!(
-                    "too many requests: at most {RATE_PER_S} per second (bursts of {RATE_BURST})"
+                    "too many requests: at most {} per second (bursts of {}); try again shortly",
+                    limiter.rate, limiter.burst
                 )),
             );
         }

@@ -1,0 +1,266 @@
+//! `wheelrail explore`'s JSON API without a browser (issue 15 §4): every endpoint answers
+//! with exactly the bytes of the CLI's `--json` output for the same deck; bad input gives
+//! HTTP 400 with the CLI's message; bad JSON, unknown keys, oversize bodies, unknown
+//! commands and methods are refused; concurrent requests give the serial answers.
+
+mod explore_common;
+
+use explore_common::{cli, post, request, ServerProcess};
+use serde_json::json;
+
+/// (endpoint, request body, the equivalent command line).
+fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
+    vec![
+        ("contact", json!({}), vec!["contact", "--json"]),
+        (
+            "contact",
+            json!({"preset": "paper-1997", "set": {"contact.conformity": 21}}),
+            vec!["--preset", "paper-1997", "--set", "contact.conformity=21", "contact", "--json"],
+        ),
+        (
+            "receptance",
+            json!({"freq": "20:2500:40"}),
+            vec!["receptance", "--json", "--freq", "20:2500:40"],
+        ),
+        (
+            "creep",
+            json!({"model": "low-spin", "freq_hz": 250.0}),
+            vec!["creep", "--json", "--model", "low-spin", "--freq-hz", "250"],
+        ),
+        (
+            "response",
+            json!({"model": "high-spin", "set": {"contact.conformity": 21, "support.pad": "hard"}, "freq": "20:2500:50"}),
+            vec!["--set", "contact.conformity=21", "--set", "support.pad=hard", "response", "--json", "--model", "high-spin", "--freq", "20:2500:50"],
+        ),
+        (
+            "response",
+            json!({"model": "two-point", "freq": "20:2500:30", "freq_linear": true}),
+            vec!["response", "--json", "--model", "two-point", "--freq", "20:2500:30", "--freq-linear"],
+        ),
+        (
+            "response",
+            json!({"model": "low-spin", "deck": "[contact]\nfriction = 0.3\n", "freq": "20:2500:30"}),
+            vec!["--set", "contact.friction=0.3", "response", "--json", "--model", "low-spin", "--freq", "20:2500:30"],
+        ),
+        (
+            "response",
+            json!({"deck": {"ripple": {"rotation_rad": -3.3e-4}}, "freq": "20:2500:30"}),
+            vec!["--set", "ripple.rotation_rad=-3.3e-4", "response", "--json", "--freq", "20:2500:30"],
+        ),
+        (
+            "wear-modes",
+            json!({"freq": "20:2500:30"}),
+            vec!["wear-modes", "--json", "--freq", "20:2500:30"],
+        ),
+        (
+            "stability",
+            json!({"models": ["high-spin"], "max_freq_hz": 2000.0}),
+            vec!["stability", "--json", "--model", "high-spin", "--max-freq-hz", "2000"],
+        ),
+    ]
+}
+
+#[test]
+fn every_endpoint_returns_the_cli_json_byte_for_byte() {
+    let srv = ServerProcess::start();
+    for (cmd, body, args) in cases() {
+        let r = post(&srv.addr, cmd, &body);
+        assert_eq!(r.status, 200, "{cmd} {body}: {}", r.text());
+        assert_eq!(
+            r.header("content-type"),
+            Some("application/json; charset=utf-8")
+        );
+        let (code, stdout, stderr) = cli(&args);
+        assert_eq!(code, 0, "{args:?}: {stderr}");
+        // the CLI prints the same text and a newline
+        assert_eq!(
+            format!("{}\n", r.text()),
+            stdout,
+            "{cmd} {body} differs from `wheelrail {}`",
+            args.join(" ")
+        );
+    }
+}
+
+#[test]
+fn growth_map_is_the_response_w_at_each_conformity() {
+    // Re W′ of the map at K = 21 equals `response --json` Re w_w at K = 21 (the same
+    // model evaluated through the growth map's shared rail receptances), to 1e-12.
+    let srv = ServerProcess::start();
+    let r = post(
+        &srv.addr,
+        "growth-map",
+        &json!({"freq": "20:2500:40", "ks": "11:31:3"}),
+    );
+    assert_eq!(r.status, 200, "{}", r.text());
+    let v = r.json();
+    assert_eq!(v["conformity"], json!([11.0, 21.0, 31.0]));
+    assert_eq!(v["model"], "high-spin");
+    let (_, stdout, _) = cli(&[
+        "--set",
+        "contact.conformity=21",
+        "response",
+        "--json",
+        "--freq",
+        "20:2500:40",
+    ]);
+    let resp: serde_json::Value = serde_json::from_str(&stdout).expect("json");
+    assert_eq!(v["frequency_hz"], resp["frequency_hz"]);
+    let w = resp["response"]["w_w"].as_array().expect("w_w");
+    let row = v["re_w_w"][1].as_array().expect("row");
+    assert_eq!(w.len(), row.len());
+    for (a, b) in w.iter().zip(row) {
+        let (a, b) = (a[0].as_f64().expect("re"), b.as_f64().expect("map"));
+        assert!((a - b).abs() <= 1e-12 * a.abs().max(1e-30), "{a} vs {b}");
+    }
+}
+
+#[test]
+fn bad_input_is_400_with_the_cli_message() {
+    let srv = ServerProcess::start();
+    let cases: Vec<(&str, serde_json::Value, Vec<&str>)> = vec![
+        (
+            "response",
+            json!({"set": {"contact.conformity": 0.5}}),
+            vec!["--set", "contact.conformity=0.5", "response", "--json"],
+        ),
+        (
+            "response",
+            json!({"set": {"contact.no_such_key": 1}}),
+            vec!["--set", "contact.no_such_key=1", "response", "--json"],
+        ),
+        (
+            "response",
+            json!({"freq": "20:10:5"}),
+            vec!["response", "--json", "--freq", "20:10:5"],
+        ),
+        (
+            "creep",
+            json!({"freq_hz": -5.0}),
+            vec!["creep", "--json", "--freq-hz", "-5"],
+        ),
+        (
+            "contact",
+            json!({"preset": "nope"}),
+            vec!["--preset", "nope", "contact", "--json"],
+        ),
+        (
+            "stability",
+            json!({"max_freq_hz": 5.0}),
+            vec!["stability", "--json", "--max-freq-hz", "5"],
+        ),
+    ];
+    for (cmd, body, args) in cases {
+        let r = post(&srv.addr, cmd, &body);
+        assert_eq!(r.status, 400, "{cmd} {body}: {}", r.text());
+        let (code, _, stderr) = cli(&args);
+        assert_eq!(code, 2, "{args:?}");
+        let msg = r.json()["error"].as_str().expect("error").to_string();
+        assert_eq!(format!("error: {msg}\n"), stderr, "{cmd} {body}");
+    }
+    // a deck given as TOML text points into the text, as for a file
+    let r = post(
+        &srv.addr,
+        "contact",
+        &json!({"deck": "[contact]\nfriction = 5\n"}),
+    );
+    assert_eq!(r.status, 400);
+    let msg = r.json()["error"].as_str().expect("error").to_string();
+    assert!(msg.contains("contact.friction") && msg.contains("<request deck>:2"), "{msg}");
+}
+
+#[test]
+fn bad_requests_are_refused_with_a_reason() {
+    let srv = ServerProcess::start();
+    let cases: Vec<(&str, &[u8], u16, &str)> = vec![
+        ("/api/response", b"{not json", 400, "bad JSON request"),
+        ("/api/response", b"{\"bogus\": 1}", 400, "unknown field `bogus`"),
+        ("/api/response", b"{\"freq_hz\": 100}", 400, "`freq_hz` does not apply to `response`"),
+        ("/api/response", b"{\"set\": {\"contact.conformity\": [1]}}", 400, "needs a number or a string"),
+        ("/api/response", b"{\"model\": \"rigid\"}", 400, "unknown model `rigid`"),
+        ("/api/response", b"{\"freq\": \"20:2500:100000\"}", 400, "at most 20000"),
+        ("/api/growth-map", b"{\"model\": \"two-point\"}", 400, "not a single-point model"),
+        ("/api/growth-map", b"{\"ks\": \"20:100:1000\"}", 400, "N out of range"),
+        ("/api/frobnicate", b"{}", 404, "unknown command `frobnicate`"),
+    ];
+    for (path, body, status, needle) in cases {
+        let r = request(&srv.addr, "POST", path, body);
+        assert_eq!(r.status, status, "{path} {}: {}", String::from_utf8_lossy(body), r.text());
+        let msg = r.json()["error"].as_str().expect("error").to_string();
+        assert!(msg.contains(needle), "{path}: {msg:?} lacks {needle:?}");
+    }
+    // oversize body: 413 before any computation
+    let big = vec![b' '; (1 << 20) + 10];
+    let r = request(&srv.addr, "POST", "/api/response", &big);
+    assert_eq!(r.status, 413, "{}", r.text());
+    // the API wants POST; pages want GET
+    assert_eq!(request(&srv.addr, "GET", "/api/response", b"").status, 405);
+    assert_eq!(request(&srv.addr, "POST", "/", b"").status, 405);
+    assert_eq!(request(&srv.addr, "GET", "/nothing-here", b"").status, 404);
+    // the page and its embedded assets
+    let page = request(&srv.addr, "GET", "/", b"");
+    assert_eq!(page.status, 200);
+    assert!(page.text().contains("app.js"));
+    for a in ["app.js", "app.css", "uPlot.iife.min.js", "uPlot.min.css", "uPlot.LICENSE.txt"] {
+        let r = request(&srv.addr, "GET", &format!("/assets/{a}"), b"");
+        assert_eq!(r.status, 200, "{a}");
+        assert!(!r.body.is_empty(), "{a}");
+    }
+    let schema = request(&srv.addr, "GET", "/api/schema", b"").json();
+    let keys: Vec<&str> = schema["params"]
+        .as_array()
+        .expect("params")
+        .iter()
+        .filter_map(|p| p["key"].as_str())
+        .collect();
+    assert!(keys.contains(&"contact.conformity") && keys.contains(&"support.pad"));
+}
+
+#[test]
+fn concurrent_requests_equal_serial_ones() {
+    let srv = ServerProcess::start();
+    let bodies: Vec<(&str, serde_json::Value)> = (0..12)
+        .map(|i| {
+            let cmd = if i % 3 == 0 { "growth-map" } else { "response" };
+            let body = if cmd == "growth-map" {
+                json!({"freq": "20:2500:60", "ks": format!("{}:{}:5", 20 + i, 60 + i)})
+            } else {
+                json!({"set": {"contact.conformity": 20 + 3 * i}, "freq": "20:2500:80",
+                       "model": if i % 2 == 0 { "low-spin" } else { "high-spin" }})
+            };
+            (cmd, body)
+        })
+        .collect();
+    let serial: Vec<Vec<u8>> = bodies
+        .iter()
+        .map(|(c, b)| post(&srv.addr, c, b).body)
+        .collect();
+    let addr = srv.addr.clone();
+    let parallel: Vec<Vec<u8>> = std::thread::scope(|s| {
+        let hs: Vec<_> = bodies
+            .iter()
+            .map(|(c, b)| {
+                let addr = addr.clone();
+                s.spawn(move || post(&addr, c, b).body)
+            })
+            .collect();
+        hs.into_iter().map(|h| h.join().expect("thread")).collect()
+    });
+    for (i, (a, b)) in serial.iter().zip(parallel.iter()).enumerate() {
+        assert!(!a.is_empty());
+        assert_eq!(a, b, "request {i} differs when concurrent");
+    }
+}
+
+#[test]
+fn requests_above_the_rate_get_429() {
+    // --rate 5: a bucket of 10; 40 quick requests cannot all pass, the first ones do
+    let srv = ServerProcess::start_with(&["--rate", "5"]);
+    let codes: Vec<u16> = (0..40)
+        .map(|_| post(&srv.addr, "deck", &json!({})).status)
+        .collect();
+    assert!(codes[..5].iter().all(|&c| c == 200), "{codes:?}");
+    let limited = codes.iter().filter(|&&c| c == 429).count();
+    assert!(limited >= 10, "{codes:?}");
+    assert!(codes.iter().all(|&c| c == 200 || c == 429), "{codes:?}");
+}
