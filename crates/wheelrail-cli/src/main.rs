@@ -62,6 +62,8 @@ enum Command {
     Simulate(commands::simulate::SimulateCmd),
     /// Corrugation growth over many passes, resumable (`--out DIR`; issue 13).
     Corrugate(commands::corrugate::CorrugateCmd),
+    /// Serve the model live in the browser: sliders, Fig 2 panels, the growth map, and a JSON API.
+    Explore(commands::explore::ExploreCmd),
 }
 
 /// The error of every command: the I/O boundary's one error type, with its exit code
@@ -97,6 +99,7 @@ fn main() -> ExitCode {
         Command::RollingContact(c) => c.run(&cli.deck),
         Command::Simulate(c) => c.run(&cli.deck),
         Command::Corrugate(c) => c.run(&cli.deck),
+        Command::Explore(c) => c.run(&cli.deck),
     };
     exit_code(result.and_then(|()| output::flush_stdout()))
 }

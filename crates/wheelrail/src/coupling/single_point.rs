@@ -13,7 +13,7 @@ use crate::contact::{LinearisedLaw, SteadyForces};
 use crate::coupling::point::ContactPoint;
 use crate::geometry::ConformalGeometry;
 use crate::numerics::laplace_s;
-use crate::numerics::linalg::{embed_with_gap, mat_vec, solve_identity_tail};
+use crate::numerics::linalg::{embed_with_gap, mat_vec, solve_identity_tail, Lu};
 use crate::params::{CouplingForm, CouplingOptions, Model};
 use crate::wear::power::{fluctuating_power_w, power_terms};
 use crate::wheel::WheelMatrix;
@@ -453,8 +453,8 @@ impl SinglePoint {
         b
     }
 
-    /// Solve at `freq_hz` for each of M inputs with one factorisation, on the stack
-    /// (rows 5–7 are the explicit law, identity on Q′: the 5×5 Schur complement is solved).
+    /// Solve at `freq_hz` for each of M inputs with one factorisation, on the stack (the
+    /// loop condensed to the 3×3 system in the rail's u = [w2, w3, φ], coupling.md §2.7).
     pub fn solve<const M: usize>(
         &self,
         freq_hz: f64,
@@ -463,24 +463,144 @@ impl SinglePoint {
         inputs: &[Input; M],
     ) -> Result<[Response; M]> {
         let s = laplace_s(freq_hz);
-        let a = self.system(s, h_r, law);
-        let rhs = inputs.map(|inp| {
-            let b = self.rhs(&inp);
-            [b[0], b[1], b[2], b[3], b[4]]
-        });
-        let xs = solve_identity_tail::<N, 5, M>(&a, &rhs).ok_or(Error::Singular {
-            what: "single-point closed loop",
-            freq_hz,
-        })?;
-        Ok(xs.map(|x| self.response(s, x)))
+        let xi = self.maps.creep(s);
+        let xs = self
+            .condensed(&xi, h_r, law, inputs)
+            .ok_or(Error::Singular {
+                what: "single-point closed loop",
+                freq_hz,
+            })?;
+        Ok(xs.map(|x| self.response_with(&xi, x)))
+    }
+
+    /// The solutions x of A(s)·x = b for M inputs, by the exact condensation of the
+    /// explicit rows 3–7 onto the rail's u = [w2, w3, φ] (coupling.md §2.7):
+    /// θ = a3·u + θ0, P′ = n4·u + P0′, Q′ = S(Ξ_u u + Ξ_θ θ) + p P′, then
+    /// (I − H_R G) u = H_R L_e e0 with G = L_u + L_e E, one 3×3 LU for all inputs.
+    /// `None` when that 3×3 matrix (det A = its determinant) is numerically singular.
+    /// Equal to the LU solve of [`SinglePoint::system`] to rounding (tested).
+    pub fn solve_condensed<const M: usize>(
+        &self,
+        s: Complex64,
+        h_r: &[[Complex64; 3]; 3],
+        law: &LinearisedLaw,
+        inputs: &[Input; M],
+    ) -> Option<[[Complex64; N]; M]> {
+        self.condensed(&self.maps.creep(s), h_r, law, inputs)
+    }
+
+    /// [`SinglePoint::solve_condensed`] with the creepage map Ξ(s) given.
+    fn condensed<const M: usize>(
+        &self,
+        xi: &[[Complex64; N]; 3],
+        h_r: &[[Complex64; 3]; 3],
+        law: &LinearisedLaw,
+        inputs: &[Input; M],
+    ) -> Option<[[Complex64; N]; M]> {
+        let (sa, ca) = self.point.point.alpha_rad.sin_cos();
+        let rho = self.point.profile_radius_m;
+        let k = self.conformity;
+        let lf = &self.maps.load;
+        // row 3: θ = a3·u + Kψ (a3 = 0 and θ ≡ 0 with the contact point locked)
+        let a3 = if self.fixed_contact {
+            [Z; 3]
+        } else {
+            [re(k * ca / rho), re(k * sa / rho), re(-k * ca)]
+        };
+        // row 4: P′ = n4·u + k_H Δ (n4 = minus the left-hand coefficients)
+        let nrow = self.point.normal_approach_row(self.hertz_stiffness_n_per_m);
+        let n4 = nrow.map(|v| re(-v));
+        // rows 5–7: Q′ = SΞ_u u + SΞ_θ θ + p P′; sx = S·Ξ on the columns w2, w3, φ, θ
+        let sm = &law.s_matrix;
+        let mut sx = [[Z; 4]; 3];
+        for (i, row) in sx.iter_mut().enumerate() {
+            for (c, &j) in CREEP_COLS.iter().enumerate() {
+                row[c] = sm[i][0] * xi[0][j] + sm[i][1] * xi[1][j] + sm[i][2] * xi[2][j];
+            }
+        }
+        // E: e = E u + e0 for e = [θ, P′, Q′x, Q′y, M′z]
+        let mut e = [[Z; 3]; 5];
+        e[0] = a3;
+        e[1] = n4;
+        for i in 0..3 {
+            for c in 0..3 {
+                e[2 + i][c] = sx[i][c] + sx[i][3] * a3[c] + law.load_term[i] * n4[c];
+            }
+        }
+        // G = L_u + L_e E (L_f is zero in the Q′x and M′z columns: §1)
+        let mut g = [[Z; 3]; 3];
+        for (gi, li) in g.iter_mut().zip(lf.iter()) {
+            for c in 0..3 {
+                gi[c] = li[c]
+                    + li[idx::THETA] * e[0][c]
+                    + li[idx::P] * e[1][c]
+                    + li[idx::QY] * e[3][c];
+            }
+        }
+        // C = I − H_R G
+        let mut cm = [[Z; 3]; 3];
+        for i in 0..3 {
+            for c in 0..3 {
+                let hg = h_r[i][0] * g[0][c] + h_r[i][1] * g[1][c] + h_r[i][2] * g[2][c];
+                cm[i][c] = if i == c { re(1.0) - hg } else { -hg };
+            }
+        }
+        let lu = Lu::new(cm)?;
+        Some(inputs.map(|inp| {
+            let theta0 = if self.fixed_contact {
+                Z
+            } else {
+                inp.rotation_rad * k
+            };
+            let p_in = inp.displacement_m * self.hertz_stiffness_n_per_m;
+            let e0: [Complex64; 5] = [
+                theta0,
+                p_in,
+                sx[0][3] * theta0 + law.load_term[0] * p_in,
+                sx[1][3] * theta0 + law.load_term[1] * p_in,
+                sx[2][3] * theta0 + law.load_term[2] * p_in,
+            ];
+            // right-hand side H_R L_e e0
+            let f0 = [0, 1, 2].map(|i| {
+                lf[i][idx::THETA] * e0[0] + lf[i][idx::P] * e0[1] + lf[i][idx::QY] * e0[3]
+            });
+            let b = [0, 1, 2].map(|i| h_r[i][0] * f0[0] + h_r[i][1] * f0[1] + h_r[i][2] * f0[2]);
+            let u = lu.solve(&b);
+            let e_cols = [idx::THETA, idx::P, idx::QX, idx::QY, idx::MZ];
+            let mut x = [Z; N];
+            x[..3].copy_from_slice(&u);
+            for (r, &j) in e_cols.iter().enumerate() {
+                x[j] = e0[r] + e[r][0] * u[0] + e[r][1] * u[1] + e[r][2] * u[2];
+            }
+            x
+        }))
     }
 
     /// Derived outputs of a solution x at s (coupling.md §2.5, §4).
     pub fn response(&self, s: Complex64, x: [Complex64; N]) -> Response {
-        let xi = self.maps.creep(s);
+        self.response_with(&self.maps.creep(s), x)
+    }
+
+    /// [`SinglePoint::response`] with the creepage map Ξ(s) given.
+    fn response_with(&self, xi: &[[Complex64; N]; 3], x: [Complex64; N]) -> Response {
         let lf = &self.maps.load;
-        let creepage = [0, 1, 2].map(|i| CREEP_COLS.iter().map(|&j| xi[i][j] * x[j]).sum());
-        let rail_load = [0, 1, 2].map(|i| LOAD_COLS.iter().map(|&j| lf[i][j] * x[j]).sum());
+        // written out (the same left-to-right sums as over CREEP_COLS and LOAD_COLS)
+        let creepage = [0, 1, 2].map(|i| {
+            let r = &xi[i];
+            r[idx::W2] * x[idx::W2]
+                + r[idx::W3] * x[idx::W3]
+                + r[idx::PHI] * x[idx::PHI]
+                + r[idx::THETA] * x[idx::THETA]
+        });
+        let rail_load = [0, 1, 2].map(|i| {
+            let r = &lf[i];
+            r[idx::W2] * x[idx::W2]
+                + r[idx::W3] * x[idx::W3]
+                + r[idx::PHI] * x[idx::PHI]
+                + r[idx::THETA] * x[idx::THETA]
+                + r[idx::P] * x[idx::P]
+                + r[idx::QY] * x[idx::QY]
+        });
         let st = &self.steady;
         let w_terms = power_terms(
             self.speed_m_s,
