@@ -577,20 +577,22 @@ pub fn check_frequency_hz(label: &str, f: f64) -> Result<f64, String> {
         Ok(f)
     } else {
         Err(format!(
-            "{label} {f} must be a finite frequency > 0 Hz and ≤ {MAX_FREQUENCY_HZ:e} Hz (deck_bounds.md)"
+            "{label} {} must be a finite frequency > 0 Hz and ≤ {MAX_FREQUENCY_HZ:e} Hz (deck_bounds.md)",
+            num(f)
         ))
     }
 }
 
-/// `f` if it is a valid upper end of the stability contour, `--max-freq-hz` (finite,
-/// > 10 Hz and ≤ [`MAX_FREQUENCY_HZ`]), else the error text (one message for the command
-/// line and the Python package).
+/// `f` if it is a valid upper end of the stability contour, `--max-freq-hz`: finite,
+/// above 10 Hz and at most [`MAX_FREQUENCY_HZ`]; else the error text (one message for
+/// the command line and the Python package).
 pub fn check_max_freq_hz(f: f64) -> Result<f64, String> {
     if f.is_finite() && f > 10.0 && f <= MAX_FREQUENCY_HZ {
         Ok(f)
     } else {
         Err(format!(
-            "--max-freq-hz {f} must be > 10 Hz and ≤ {MAX_FREQUENCY_HZ:e} Hz (deck_bounds.md)"
+            "--max-freq-hz {} must be > 10 Hz and ≤ {MAX_FREQUENCY_HZ:e} Hz (deck_bounds.md)",
+            num(f)
         ))
     }
 }
