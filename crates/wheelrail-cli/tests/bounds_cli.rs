@@ -171,6 +171,10 @@ fn sweeping_location_with_the_two_point_model_gives_the_decks_message() {
         "{err}"
     );
     assert!(!err.contains("offset_b`"), "the core's message: {err}");
+    assert!(
+        !err.contains("--set"),
+        "a --set the user did not give: {err}"
+    );
     // the single-point models take the same sweep
     let o = run(&[
         "sweep",

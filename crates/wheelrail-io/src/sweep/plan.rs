@@ -252,17 +252,27 @@ impl SweepPlan {
         for s in &self.base_sets {
             deck.apply_set(s)?;
         }
-        let in_case = |e: DeckError| DeckError {
-            message: format!("case {i} ({}): {}", case.describe(), e.message),
-            origin: e.origin,
-            help: e.help,
-        };
-        for (k, v) in &case.values {
-            let arg = match spec::find(k) {
+        let args: Vec<String> = case
+            .values
+            .iter()
+            .map(|(k, v)| match spec::find(k) {
                 Some(p) => set_arg(p, v),
                 None => format!("{k}={v}"),
-            };
-            deck.apply_set(&arg).map_err(in_case)?;
+            })
+            .collect();
+        // a value of the case is named by the case ("case 1 (key=value)"), not as a
+        // `--set` argument the user did not give; other origins (the deck file, the
+        // base `--set`s) are kept
+        let in_case = |e: DeckError| DeckError {
+            message: format!("case {i} ({}): {}", case.describe(), e.message),
+            origin: match e.origin {
+                Origin::Set(a) if args.contains(&a) => Origin::Default,
+                o => o,
+            },
+            help: e.help,
+        };
+        for arg in &args {
+            deck.apply_set(arg).map_err(in_case)?;
         }
         // validated for the plan's model: the two-point geometry is checked when the
         // two-point model is solved, with the deck's message naming the varied key
