@@ -4,8 +4,11 @@
 //! one as ±1e300; a choice key takes each of its names.
 //!
 //! Each run must end with exit 0 (stdout JSON that parses), or exit 1 / 2 with a one-line
-//! `error: …` (a failed computation or bad input is allowed at such extremes; a panic, a
-//! signal or a hang is not).
+//! `error: …` (a panic, a signal or a hang is never allowed). At the ends of the deck
+//! keys' ranges exit 1 (a failed computation) is not allowed either: every end computes,
+//! or the deck refuses a joint constraint naming the keys (exit 2); a key whose end
+//! cannot be computed gets a bound with its reason (`docs/model/deck_bounds.md`). The
+//! frequency arguments' ends may still fail to compute (exit 1) with a clean message.
 //!
 //! **Time budget, and why it is honest in the dev profile.** The defect was a cost without
 //! bound per frequency (≈ 20 s per frequency at V = 1e-6 m/s). The frequency-domain
