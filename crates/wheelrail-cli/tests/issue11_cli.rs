@@ -292,3 +292,58 @@ fn bad_input_exits_2_and_writes_nothing() {
         assert!(!p.exists(), "{args:?} wrote {ps}");
     }
 }
+
+#[test]
+fn sweep_varies_the_position_in_the_bay() {
+    let d = std::env::temp_dir().join(format!("wheelrail-i11-sweep-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let ds = d.to_str().unwrap_or("sweep-i11");
+    let out = run(&[
+        "--set",
+        "support.layout=discrete",
+        "sweep",
+        "--vary",
+        "support.position_m=0:0.6:13",
+        "--freq",
+        "1000:2000:2",
+        "--quantity",
+        "w_w",
+        "--quiet",
+        "--out",
+        ds,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(d.join("sweep.csv")).expect("sweep.csv");
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 26);
+    // the case at 0.3 m equals `response --set support.position_m=0.3` (1e-12 relative)
+    let r = rows
+        .iter()
+        .find(|r| r[1] == "0.3" && r[2].parse::<f64>().ok() == Some(1000.0))
+        .expect("case at 0.3 m, 1000 Hz");
+    let got = (
+        r[4].parse::<f64>().unwrap_or(f64::NAN),
+        r[5].parse::<f64>().unwrap_or(f64::NAN),
+    );
+    let one = json(&[
+        "--set",
+        "support.layout=discrete",
+        "--set",
+        "support.position_m=0.3",
+        "response",
+        "--freq",
+        "1000",
+        "--json",
+    ]);
+    let want = c(&one["response"]["w_w"][0]);
+    assert!(close(got, want, 1e-12), "{got:?} vs {want:?}");
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -48,7 +48,11 @@ fn reproduce_writes_every_figure_and_the_report() {
     ];
     let html = std::fs::read_to_string(dir.join("index.html")).expect("report");
     // issue 11: each discrete-support figure's caption carries its finding
-    assert_eq!(html.matches("Finding:").count(), 4, "one finding per discrete figure");
+    assert_eq!(
+        html.matches("Finding:").count(),
+        4,
+        "one finding per discrete figure"
+    );
     let c = std::fs::read_to_string(dir.join("discrete_c.csv")).expect("csv");
     assert!(c.starts_with("frequency_hz,position_m,re_w_w\n") && c.contains(",bay_average,"));
     for sub in ["", "paper-1997/"] {
