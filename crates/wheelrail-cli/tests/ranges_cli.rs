@@ -67,6 +67,7 @@ fn ends(kind: &Kind) -> Vec<String> {
         }
         Kind::Int { min, max } => vec![min.to_string(), max.to_string()],
         Kind::Choice(names) => names.iter().map(|n| format!("\"{n}\"")).collect(),
+        Kind::Bool => vec!["false".into(), "true".into()],
     }
 }
 

@@ -60,7 +60,7 @@ fn the_example_deck_is_the_illustrative_wheel() {
     assert_eq!(w.rigid, ill.rigid);
     assert_eq!(w.modes.len(), ill.modes.len());
     for (a, b) in w.modes.iter().zip(ill.modes.iter()) {
-        assert_eq!(a.frequency_hz, b.frequency_hz);
+        assert_eq!(a.frequency_hz.to_bits(), b.frequency_hz.to_bits());
         assert_eq!(a.nodal_diameters, b.nodal_diameters);
         let (ra, rb) = (a.residue_matrix(), b.residue_matrix());
         for i in 0..3 {
@@ -166,7 +166,7 @@ fn set_reaches_a_mode_row() {
     let WheelModel::Modal(w) = m.wheel_model else {
         panic!()
     };
-    assert_eq!(w.modes[1].damping_ratio, 0.02);
+    assert_eq!(w.modes[1].damping_ratio.to_bits(), 0.02f64.to_bits());
     let e = d
         .apply_set("wheel.mode[5].damping_ratio=0.02")
         .expect_err("no row 5");
@@ -188,7 +188,7 @@ fn layout_keys_are_checked() {
         .expect("the next support");
     let m = d.validate().expect("valid");
     assert_eq!(m.layout.support, SupportLayout::Discrete);
-    assert_eq!(m.layout.position_m, 0.6);
+    assert_eq!(m.layout.position_m.to_bits(), 0.6f64.to_bits());
     for (set, key) in [
         ("support.spacing_m=0", "support.spacing_m"),
         ("support.spacing_m=-0.6", "support.spacing_m"),

@@ -513,6 +513,9 @@ pub struct ModalWheel {
 /// The wheel model (deck key `wheel.model`; `docs/model/wheel.md`). Its receptance is in
 /// `crate::wheel`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+// `Model` is `Copy` (a plain value copied into every case): the mode table is a fixed-size
+// array, not boxed
+#[allow(clippy::large_enum_variant)]
 pub enum WheelModel {
     /// Rigid and fixed in space (Part 2): H_W = 0 (`wheel.md` §2). The default.
     #[default]

@@ -44,7 +44,7 @@ fn case_bay_average_is_the_average_of_the_positions() {
         .bay_average_re_w_w(&rail, &freqs, &xs)
         .expect("bay average");
     // independently: one RailTrack per position, the loop at each, the trapezoid by hand
-    let mut re = vec![[0.0; 5]; 3];
+    let mut re = [[0.0; 5]; 3];
     for (i, x) in xs.iter().enumerate() {
         let mut mi = m;
         mi.layout.position_m = *x;

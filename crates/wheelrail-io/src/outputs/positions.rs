@@ -66,7 +66,7 @@ pub fn parse_positions(spec: &str, spacing_m: f64) -> std::result::Result<Vec<f6
         if !(1..=100_000).contains(&n) {
             return Err(bad("N must be from 1 to 100000".into()));
         }
-        if n > 1 && !(b > a) {
+        if n > 1 && b.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
             return Err(bad("need START < STOP".into()));
         }
         (0..n)
@@ -88,7 +88,7 @@ pub fn parse_positions(spec: &str, spacing_m: f64) -> std::result::Result<Vec<f6
             .collect::<std::result::Result<_, _>>()?
     };
     for w in xs.windows(2) {
-        if !(w[1] > w[0]) {
+        if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
             return Err(bad("positions must increase".into()));
         }
     }

@@ -508,10 +508,7 @@ impl SinglePoint {
     /// The wheel's contributions at Laplace variable s (`wheel.md` §5.1), each a 3 × 3 block
     /// on (v2, v3, β): the rail loads (T′, N′, M′), the creepages (ξ′x, ξ′y, ξ′s), the
     /// contact-point row 3 and the normal-approach row 4 (one row each).
-    fn wheel_blocks(
-        &self,
-        s: Complex64,
-    ) -> ([[Complex64; 3]; 3], [[Complex64; 3]; 3], [f64; 3], [f64; 3]) {
+    fn wheel_blocks(&self, s: Complex64) -> WheelBlocks {
         let c = &self.point;
         let here = c.point;
         let tu = c.wheel_tangential_row(&here);
@@ -714,3 +711,8 @@ impl SinglePoint {
             .fold(0.0, f64::max)
     }
 }
+
+/// The wheel's blocks of [`SinglePoint`]'s loop at one s (`wheel.md` §5.1): the rail loads
+/// and the creepages per unit wheel motion (3 × 3 each, on v2, v3, β), the contact-point
+/// row 3 and the normal-approach row 4.
+type WheelBlocks = ([[Complex64; 3]; 3], [[Complex64; 3]; 3], [f64; 3], [f64; 3]);

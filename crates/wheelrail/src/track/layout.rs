@@ -13,6 +13,8 @@ use crate::track::receptance::{RailReceptance, Track};
 /// The rail of a deck (`support.layout`, `support.spacing_m`, `support.position_m`,
 /// `support.moving_load`).
 #[derive(Debug, Clone, Copy, PartialEq)]
+// built once per case and copied rarely; the tracks are plain values (no heap)
+#[allow(clippy::large_enum_variant)]
 pub enum RailTrack {
     /// The continuous support under a stationary load (`track.md`; the default).
     Continuous(Track),
@@ -136,7 +138,7 @@ impl RailTrack {
 pub fn pinned_pinned_hz(model: &Model) -> Result<PinnedPinned> {
     let mut m = *model;
     // the closed forms use the undamped rail; the discrete track only needs η_r > 0 to build
-    if !(m.rail.loss_factor > 0.0) {
+    if m.rail.loss_factor.is_nan() || m.rail.loss_factor <= 0.0 {
         m.rail.loss_factor = 1e-6;
     }
     DiscreteTrack::new(&m, model.layout.spacing_m)?.pinned_pinned_hz()
@@ -163,7 +165,10 @@ pub fn bay_average(positions_m: &[f64], values: &[f64]) -> Result<f64> {
     if positions_m.len() == 1 {
         return Ok(values[0]);
     }
-    if let Some(w) = positions_m.windows(2).find(|w| !(w[1] > w[0])) {
+    if let Some(w) = positions_m
+        .windows(2)
+        .find(|w| w[1].is_nan() || w[0].is_nan() || w[1] <= w[0])
+    {
         return Err(bad(w[1], "increasing positions (m)"));
     }
     // discrete_support.md §10: (1/(x_N − x_1)) Σ ½ [v_i + v_{i+1}] (x_{i+1} − x_i)
