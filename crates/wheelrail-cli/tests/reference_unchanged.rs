@@ -12,7 +12,8 @@
 //! the six-term formula. Those outputs are compared relative to the scale of each output
 //! array (largest magnitude in it), to 1e-12; the low-spin ones stay bit for bit. The deck
 //! object gained `wheel.conicity_rad` beside its former name (an alias), which is dropped
-//! before comparing. Issue 10 also made the brush factors use the one Gauss–Legendre rule
+//! before comparing (and issue 11's layout and wheel keys and the `layout` object, whose
+//! defaults are Part 2's continuous support and fixed wheel). Issue 10 also made the brush factors use the one Gauss–Legendre rule
 //! of `numerics::gauss` (the transient module had a second implementation): the low-spin
 //! and two-point outputs move by ≤ 7e-13 of each output array's scale. So every output is
 //! now compared relative to that scale, to 1e-12; the exact bit-for-bit comparison of the
@@ -159,6 +160,32 @@ fn reference_outputs_unchanged_by_the_asymptotics() {
             .and_then(|w| w.as_object_mut())
         {
             w.remove("conicity_rad");
+            // issue 11: the wheel's keys (defaults: the fixed wheel of Part 2)
+            for k in [
+                "model",
+                "unsprung_mass_kg",
+                "primary_stiffness_n_per_m",
+                "primary_damping_n_s_per_m",
+                "lateral_mass_kg",
+                "roll_inertia_kg_m2",
+                "contact_offset_m",
+                "mode",
+            ] {
+                w.remove(k);
+            }
+        }
+        // issue 11: the layout keys (defaults: the continuous support of Part 2) and the
+        // `layout` object of `response --json`
+        if let Some(s) = now
+            .pointer_mut("/deck/support")
+            .and_then(|s| s.as_object_mut())
+        {
+            for k in ["layout", "spacing_m", "position_m", "moving_load"] {
+                s.remove(k);
+            }
+        }
+        if let Some(o) = now.as_object_mut() {
+            o.remove("layout");
         }
         let w = if name.starts_with("stability") {
             worst(&now, &fixture(&name), &name)
