@@ -92,7 +92,7 @@ def test_response(model):
     r = wheelrail.response(model, freq_hz=F)
     assert set(r) == {"model", "deck", "steady", "frequency_hz", "input", "response",
                       "response_displacement", "response_rotation", "units", "verdict",
-                      "verdict_displacement", "verdict_rotation"}
+                      "verdict_displacement", "verdict_rotation", "layout"}
     assert set(r.units) == set(r.response)
     if model != "two-point":
         assert r.units["xi_s"] == "1/m" and r.units["xi_x"] == "-" and r.units["mz_nm"] == "N m"

@@ -209,7 +209,10 @@ def receptance(
         ``frequency_hz`` (float64 (n,), Hz); complex128 (n,): ``H22`` (lateral, m/N),
         ``H33`` (vertical, m/N), ``H44`` (torsional, rad/(N m)), ``H24`` (m/(N m));
         ``units`` (the units by name), ``web_stiffness_factor`` (-),
-        ``lateral_cut_on_hz`` and ``vertical_cut_on_hz`` (float64, Hz).
+        ``lateral_cut_on_hz`` and ``vertical_cut_on_hz`` (float64, Hz);
+        ``pinned_pinned_hz`` (``vertical``, ``lateral``, ``lateral_all`` in Hz at
+        ``spacing_m``) and ``layout`` (``support``, ``spacing_m``, ``position_m``,
+        ``moving_load``, ``wheel_model``).
     """
     return _wrap(
         _native.receptance(
@@ -303,6 +306,9 @@ def response(
         ``response``). ``units``: the SI unit of each quantity (``xi_s`` is in 1/m, the
         other creepages are dimensionless). ``verdict``, ``verdict_displacement``, ``verdict_rotation``: the
         Frederick-Valdivia verdict (sign of Re W') per frequency, lists of str.
+        ``layout``: the deck's support layout and wheel model (as ``receptance``); with a
+        rigid or modal wheel the response also has ``wheel_v2_m``, ``wheel_v3_m`` (m) and
+        ``wheel_beta_rad``.
     """
     return _wrap(
         _native.response(
