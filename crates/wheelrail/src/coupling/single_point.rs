@@ -560,7 +560,7 @@ impl SinglePoint {
     /// The system matrix of the loop with a moving wheel, A(s) (11 × 11), for the rail
     /// receptance `h_r` at R and the wheel receptance `h_w` at C in the rail's axes
     /// (`wheel.md` §5.1): today's rows with the wheel's terms, and the wheel rows
-    /// [v] − H_W·[F2, F3, M4] = 0. Its 8 × 8 part without the wheel's rows and columns is
+    /// \[v\] − H_W·\[F2, F3, M4\] = 0. Its 8 × 8 part without the wheel's rows and columns is
     /// [`SinglePoint::system`] exactly.
     ///
     /// Errors: [`Error::InvalidParameter`] for the `track-literal` form (`coupling.form`),

@@ -329,7 +329,7 @@ impl TwoPointLoop {
 
     /// The system matrix of the loop with a moving wheel (12 × 12), the wheel receptance
     /// `h_w` at C in the rail's axes (`wheel.md` §5.2): today's rows with the wheel's terms
-    /// and the wheel rows [v] − H_W·[F2, F3, M4] = 0. Its 9 × 9 part without the wheel's rows
+    /// and the wheel rows \[v\] − H_W·\[F2, F3, M4\] = 0. Its 9 × 9 part without the wheel's rows
     /// and columns is [`TwoPointLoop::system`] exactly.
     pub fn system_with_wheel(
         &self,
