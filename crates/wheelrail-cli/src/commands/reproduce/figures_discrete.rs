@@ -151,15 +151,17 @@ pub fn all(
     );
     let (fp0, p0) = peak(freqs, &p[1].values);
     let (fpm, pm) = peak(freqs, &p[2].values);
-    let (fpc, pc) = peak(freqs, &p[0].values);
+    let at_pp = |c: &Curve| c.values[ip].norm() / 1e3;
     let finding_b = format!(
-        "Finding: |P′| peaks at {} Hz ({} kN) above a support and {} Hz ({} kN) at mid-span with the rigid wheel, against {} Hz ({} kN) on the continuous track with the fixed wheel.",
-        num(fp0),
+        "Finding: at the pinned–pinned frequency ({} Hz) |P′| is {} kN above a support and {} kN at mid-span with the rigid wheel, against {} kN on the continuous track with the fixed wheel; the largest |P′| is {} kN at {} Hz (support) and {} kN at {} Hz (mid-span).",
+        num(freqs[ip]),
+        num(at_pp(&p[1])),
+        num(at_pp(&p[2])),
+        num(at_pp(&p[0])),
         num(p0 / 1e3),
-        num(fpm),
+        num(fp0),
         num(pm / 1e3),
-        num(fpc),
-        num(pc / 1e3)
+        num(fpm)
     );
     out.push(FigureOut {
         name: "discrete_b".into(),
