@@ -18,7 +18,8 @@
 //! this bounds. `stability` and `contact` do not depend on the grid and are bounded
 //! directly. A run over its budget is retried twice and its fastest time kept (a load
 //! spike of the shared machine does not repeat; a cost without bound does). A hard limit
-//! of 60 s kills a run that hangs.
+//! of 60 s kills a run that hangs. A deck setting with a one-time, grid-independent setup
+//! cost (the exact solver's tables, [`SETUP`]) gets that allowance on top.
 //!
 //! Skipped, with reasons: `frequency.points` = 10⁷ on the deck's own grid (the cost is
 //! linear in the points by design; memory and streaming are issue 16 item 5), and
@@ -307,6 +308,24 @@ fn budget(reference: Duration) -> Duration {
     2 * reference + Duration::from_secs(1)
 }
 
+/// Deck settings with a one-time, grid-independent setup cost per process and patch
+/// (issue 12, `docs/model/exact_law.md` §9), added to the budget: Kalker's harmonic table
+/// (13 reduced frequencies × 3 harmonic solves per patch; `stability` and the two-point
+/// model need two patches) and the solver's Kalker coefficients (24 linear solves per
+/// patch). The per-frequency cost, which the budget bounds, is unchanged by them.
+const SETUP: &[(&str, Duration)] = &[
+    ("contact.transient=\"kalker\"", Duration::from_secs(12)),
+    ("contact.kalker=\"solver\"", Duration::from_secs(4)),
+];
+
+fn setup_allowance(sets: &[String]) -> Duration {
+    SETUP
+        .iter()
+        .filter(|(s, _)| sets.iter().any(|x| x == s))
+        .map(|(_, d)| *d)
+        .sum()
+}
+
 /// The deck settings of every end: one key at an end, the rest at the reference. For the
 /// frequency keys the grid commands run on the deck's own grid (20 points), not `--freq`.
 fn end_states() -> Vec<(Vec<String>, bool)> {
@@ -343,7 +362,7 @@ fn every_command_at_both_ends_of_every_key() {
         for ((cmd, grid), r) in cmds.iter().zip(&refs) {
             let json = cmd.contains(&"--json");
             let args = full_args(&sets, cmd, *grid && use_grid, "@OUT");
-            jobs.push((args, budget(*r), json));
+            jobs.push((args, budget(*r) + setup_allowance(&sets), json));
         }
     }
     let n = jobs.len();
