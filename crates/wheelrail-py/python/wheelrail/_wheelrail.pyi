@@ -34,6 +34,7 @@ __all__ = [
     "solve_case",
     "solve_cases",
     "presets",
+    "rolling_contact",
 ]
 __version__: str
 #: Default upper end of the stability contour (Hz).
