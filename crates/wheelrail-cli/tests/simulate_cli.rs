@@ -156,3 +156,29 @@ fn bad_input_exits_2_naming_the_key_and_writes_nothing() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--duration-s"));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn roll_slip_mode_reports_the_rate() {
+    // time_domain.md §7, §10.1: the reference deck with constant μ decays: the Q_y envelope
+    // falls from 141 N to ≈ 0.15 N (1e-3 of its peak) within 0.3 s; the JSON carries the
+    // rate, the verdict and the envelope.
+    let v = json(&["simulate", "--roll-slip", "--json"]);
+    let r = &v["roll_slip"];
+    let q = r["final_over_peak"].as_f64().unwrap_or(f64::NAN);
+    assert!(q < 1e-2, "final/peak = {q}");
+    assert!(r["growth_rate_per_s"].is_number());
+    assert_eq!(r["grows"], false);
+    assert_eq!(r["friction_law"], "constant");
+    assert!(r["envelope_qy_rms_n"].as_array().map_or(0, |a| a.len()) >= 4);
+    // the falling law is taken from the deck
+    let v = json(&[
+        "--set",
+        "simulate.friction_law=falling",
+        "simulate",
+        "--roll-slip",
+        "--json",
+        "--duration-s",
+        "0.1",
+    ]);
+    assert_eq!(v["roll_slip"]["friction_law"], "falling");
+}

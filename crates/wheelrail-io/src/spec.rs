@@ -73,6 +73,21 @@ pub struct TimeDeck {
     pub mix_load_n: f64,
     /// `[corrugate]`: share of the second class (0: one class only).
     pub mix_share: f64,
+    /// Friction law in time: `constant` (the deck's `contact.friction`) or `falling`
+    /// μ(v) = μ_k + (μ_s − μ_k) e^{−v/v0} (time_domain.md §3.5 d).
+    pub friction_law: &'static str,
+    /// Static friction μ_s of the falling law (–).
+    pub static_mu: f64,
+    /// Kinetic friction μ_k of the falling law (–).
+    pub kinetic_mu: f64,
+    /// Decay speed v0 of the falling law (m/s).
+    pub decay_speed_m_s: f64,
+    /// Roll–slip kick: lateral force pulse on the rail (N) (time_domain.md §7).
+    pub kick_force_n: f64,
+    /// Roll–slip kick duration (s).
+    pub kick_duration_s: f64,
+    /// Roll–slip rms window (s).
+    pub window_s: f64,
 }
 
 impl TimeDeck {
@@ -98,6 +113,13 @@ impl TimeDeck {
             mix_speed_m_s: 20.0,
             mix_load_n: 100e3,
             mix_share: 0.0,
+            friction_law: "constant",
+            static_mu: 0.5,
+            kinetic_mu: 0.3,
+            decay_speed_m_s: 0.1,
+            kick_force_n: 2000.0,
+            kick_duration_s: 2e-4,
+            window_s: 0.01,
         }
     }
 }
@@ -515,6 +537,23 @@ static PARAMS: &[Param] = &[
         "wheel load of the second traffic class", |st| st.time.mix_load_n),
     float_param!("corrugate.mix_share", Kind::Float { min: Bound::Incl(0.0), max: Bound::Excl(1.0) }, "-",
         "share of the passes taken by the second class (0: one class)", |st| st.time.mix_share),
+    // ---- friction in time and roll-slip (issue 13, time_domain.md 3.5 d, 7)
+    Param { key: "simulate.friction_law", kind: Kind::Choice(&["constant", "falling"]), unit: "-",
+        doc: "friction in the time domain: constant (contact.friction) or falling mu_k + (mu_s - mu_k) exp(-v/v0) with sliding speed v (time_domain.md 3.5 d)",
+        get: |st| Value::Str(st.time.friction_law.into()),
+        set: |st, v| st.time.friction_law = if s(v) == "falling" { "falling" } else { "constant" } },
+    float_param!("simulate.static_mu", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(10.0) }, "-",
+        "static friction mu_s of the falling law", |st| st.time.static_mu),
+    float_param!("simulate.kinetic_mu", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(10.0) }, "-",
+        "kinetic friction mu_k of the falling law", |st| st.time.kinetic_mu),
+    float_param!("simulate.decay_speed_m_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(100.0) }, "m/s",
+        "decay speed v0 of the falling law", |st| st.time.decay_speed_m_s),
+    float_param!("simulate.kick_force_n", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e6) }, "N",
+        "roll-slip: lateral force pulse on the rail at t = 0 (time_domain.md 7)", |st| st.time.kick_force_n),
+    float_param!("simulate.kick_duration_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1.0) }, "s",
+        "roll-slip: duration of the pulse", |st| st.time.kick_duration_s),
+    float_param!("simulate.window_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(10.0) }, "s",
+        "roll-slip: window of the rms envelope of Qy - Qy0 (at most a quarter of the duration)", |st| st.time.window_s),
 ];
 
 /// Former names of keys, accepted wherever a key is (decks, `--set`, `--vary`, Python):

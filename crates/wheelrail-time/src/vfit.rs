@@ -267,7 +267,7 @@ pub fn vector_fit(
         let dt = c[nb];
         // The relaxed σ's constant may be small when the starting poles already fit well;
         // only an exact zero is degenerate (Gustavsen's vectfit3 bound TOLlow = 1e-18).
-        if !(dt.abs() >= 1e-18) {
+        if dt.is_nan() || dt.abs() < 1e-18 {
             return None;
         }
         let cs: Vec<f64> = c[..nb].iter().map(|x| x / dt).collect();

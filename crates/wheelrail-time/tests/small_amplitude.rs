@@ -81,7 +81,7 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
         .unwrap()[0];
     // The same loop with the hysteretic deck's receptance: the model difference
     // (time_domain.md §2.3).
-    let mut mh = m.clone();
+    let mut mh = *m;
     mh.support.damping = Damping::Hysteretic;
     let hys = wheelrail::track::receptance::Track::new(&mh)
         .unwrap()

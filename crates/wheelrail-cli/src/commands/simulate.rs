@@ -4,7 +4,7 @@
 
 use std::ops::ControlFlow;
 
-use wheelrail_io::outputs::simulate::{prepare, simulate_json, MODELS};
+use wheelrail_io::outputs::simulate::{prepare, roll_slip_json, simulate_json, MODELS};
 
 use crate::output::outln;
 use crate::{CliError, DeckArgs};
@@ -24,6 +24,9 @@ pub struct SimulateCmd {
     /// Stream the time histories to this CSV (appears atomically when complete).
     #[arg(long, value_name = "FILE")]
     csv: Option<std::path::PathBuf>,
+    /// Roll–slip mode: smooth rail, a lateral kick, growth or decay rate of Q_y (JSON).
+    #[arg(long, conflicts_with = "csv")]
+    roll_slip: bool,
 }
 
 impl SimulateCmd {
@@ -31,6 +34,22 @@ impl SimulateCmd {
     pub fn run(&self, args: &DeckArgs) -> Result<(), CliError> {
         let deck = super::load_deck(args)?;
         let model = deck.validate()?;
+        if self.roll_slip {
+            let v = roll_slip_json(&deck, &model, &self.model, self.duration_s)?;
+            if self.json {
+                outln!("{}", wheelrail_io::outputs::json_string(&v)?)?;
+            } else {
+                let r = &v["roll_slip"];
+                outln!(
+                    "# roll-slip, {} law, {} friction",
+                    self.model,
+                    r["friction_law"]
+                )?;
+                outln!("growth rate (1/s): {}", r["growth_rate_per_s"])?;
+                outln!("grows: {}", r["grows"])?;
+            }
+            return Ok(());
+        }
         let sim = prepare(&deck, &model, &self.model, self.duration_s)?;
         let bar = progress_bar();
         let mut progress = |frac: f64| {

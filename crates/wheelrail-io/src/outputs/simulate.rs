@@ -9,9 +9,10 @@ use std::path::Path;
 
 use serde_json::json;
 use wheelrail::Model;
-use wheelrail_time::creep::LawKind;
-use wheelrail_time::pass::{History, Pass, PassOptions, PassOutput};
+use wheelrail_time::creep::{Friction, LawKind};
+use wheelrail_time::pass::{History, Kick, Pass, PassOptions, PassOutput};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
+use wheelrail_time::rollslip::{roll_slip, RollSlipOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
 
 use super::cpair;
@@ -87,7 +88,89 @@ pub fn time_deck(deck: &Deck) -> TimeDeck {
     t.mix_speed_m_s = fl("corrugate.mix_speed_m_s", t.mix_speed_m_s);
     t.mix_load_n = fl("corrugate.mix_load_n", t.mix_load_n);
     t.mix_share = fl("corrugate.mix_share", t.mix_share);
+    if let Some(Value::Str(w)) = deck.value("simulate.friction_law") {
+        t.friction_law = if w == "falling" {
+            "falling"
+        } else {
+            "constant"
+        };
+    }
+    t.static_mu = fl("simulate.static_mu", t.static_mu);
+    t.kinetic_mu = fl("simulate.kinetic_mu", t.kinetic_mu);
+    t.decay_speed_m_s = fl("simulate.decay_speed_m_s", t.decay_speed_m_s);
+    t.kick_force_n = fl("simulate.kick_force_n", t.kick_force_n);
+    t.kick_duration_s = fl("simulate.kick_duration_s", t.kick_duration_s);
+    t.window_s = fl("simulate.window_s", t.window_s);
     t
+}
+
+/// The friction of the time domain (time_domain.md §3.5 d): `None` is the deck's constant
+/// `contact.friction`.
+pub fn friction(t: &TimeDeck) -> Option<Friction> {
+    (t.friction_law == "falling").then_some(Friction::Falling {
+        static_mu: t.static_mu,
+        kinetic_mu: t.kinetic_mu,
+        decay_speed_m_s: t.decay_speed_m_s,
+    })
+}
+
+/// `wheelrail simulate --roll-slip`: smooth rail, a lateral kick at t = 0, growth rate of
+/// the rms of Q_y − Q_y0 (time_domain.md §7), with the deck's friction law.
+pub fn roll_slip_json(
+    deck: &Deck,
+    model: &Model,
+    model_name: &str,
+    duration_s: Option<f64>,
+) -> Result<serde_json::Value> {
+    let sim = prepare(deck, model, model_name, duration_s)?;
+    let t = sim.time;
+    let mut pass = PassOptions {
+        law: LawKind::from_name(model_name)?,
+        friction: friction(&t),
+        step_s: t.step_s,
+        duration_s: t.duration_s,
+        resolve_hz: t.resolve_hz,
+        record_every: 1,
+        ..Default::default()
+    };
+    pass.kick = None;
+    let opts = RollSlipOptions {
+        pass,
+        kick: Kick {
+            force_n: t.kick_force_n,
+            duration_s: t.kick_duration_s,
+        },
+        window_s: t.window_s,
+    };
+    let r = roll_slip(model, &sim.fit, &opts)?;
+    let env: Vec<serde_json::Value> = r.envelope.iter().map(|(a, b)| json!([a, b])).collect();
+    let rate = if r.growth_rate_per_s.is_finite() {
+        json!(r.growth_rate_per_s)
+    } else {
+        serde_json::Value::String("decayed below round-off".into())
+    };
+    // The verdict from the envelope itself (time_domain.md §7): the last window against the
+    // largest; σ alone can be set by the slow rail modes' residue at the end of the run.
+    let peak = r.envelope.iter().fold(0.0_f64, |m, e| m.max(e.1));
+    let last = r.envelope.last().map_or(0.0, |e| e.1);
+    let ratio = if peak > 0.0 { last / peak } else { 0.0 };
+    Ok(json!({
+        "model": model_name,
+        "deck": deck.to_json(),
+        "roll_slip": {
+            "growth_rate_per_s": rate,
+            "peak_rms_n": peak,
+            "final_rms_n": last,
+            "final_over_peak": ratio,
+            "grows": ratio >= 1.0,
+            "friction_law": t.friction_law,
+            "mean_slip_fraction": r.mean_slip_fraction,
+            "steady_q": {"qx_n": r.steady_q[0], "qy_n": r.steady_q[1], "mz_nm": r.steady_q[2]},
+            "envelope_qy_rms_n": env,
+            "kick": {"force_n": t.kick_force_n, "duration_s": t.kick_duration_s},
+            "window_s": t.window_s,
+        },
+    }))
 }
 
 /// A prepared pass: the fitted rail, the pass and the law's name.
@@ -136,6 +219,7 @@ pub fn prepare(
     });
     let opts = PassOptions {
         law,
+        friction: friction(&time),
         step_s: time.step_s,
         duration_s: time.duration_s,
         resolve_hz: time.resolve_hz,

@@ -195,7 +195,7 @@ impl Law {
                 while i >= lo {
                     let iu = i as usize;
                     let x = (n as f64 / 2.0 - i as f64 - 0.5) * dx;
-                    let up_in = i >= 1 && i - 1 >= olo && i - 1 <= ohi;
+                    let up_in = i >= 1 && i > olo && i <= ohi + 1;
                     let (ttx, tty, len) = if up_in {
                         let xu = x + dx;
                         (
