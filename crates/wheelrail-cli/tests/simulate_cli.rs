@@ -169,7 +169,7 @@ fn roll_slip_mode_reports_the_rate() {
     assert!(r["growth_rate_per_s"].is_number());
     assert_eq!(r["grows"], false);
     assert_eq!(r["friction_law"], "constant");
-    assert!(r["envelope_qy_rms_n"].as_array().map_or(0, |a| a.len()) >= 4);
+    assert!(r["envelope"]["qy_rms_n"].as_array().map_or(0, |a| a.len()) >= 4);
     // the falling law is taken from the deck
     let v = json(&[
         "--set",

@@ -222,3 +222,65 @@ pub(crate) fn presets() -> Vec<(String, String)> {
         .map(|(n, d, _)| (n.to_string(), d.to_string()))
         .collect()
 }
+
+/// One nonlinear pass in the time domain over the deck's ripple (`wheelrail simulate
+/// --json`), or the roll–slip mode (`--roll-slip`); with `csv` the histories are written
+/// there atomically.
+#[pyfunction]
+#[pyo3(signature = (model="full-slip", duration_s=None, *, roll_slip=false, csv=None, deck=None, preset=None, set=None))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn simulate<'py>(
+    py: Python<'py>,
+    model: &str,
+    duration_s: Option<f64>,
+    roll_slip: bool,
+    csv: Option<std::path::PathBuf>,
+    deck: Option<&Bound<'py, PyAny>>,
+    preset: Option<&Bound<'py, PyAny>>,
+    set: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use wheelrail_io::outputs::simulate as sim;
+    let input = DeckInput::extract(deck, preset, set)?;
+    let model = model.to_string();
+    run_json(py, move || {
+        let d = input.load()?;
+        let m = d.validate()?;
+        if roll_slip {
+            return Ok(sim::roll_slip_json(&d, &m, &model, duration_s)?);
+        }
+        let s = sim::prepare(&d, &m, &model, duration_s)?;
+        let out = s.run(csv.as_deref(), &mut |_| std::ops::ControlFlow::Continue(()))?;
+        Ok(sim::simulate_json(&d, &m, &s, &out))
+    })
+}
+
+/// Corrugation growth over many passes in `out` (`wheelrail corrugate --out DIR`),
+/// resumable; returns the passes done and the growth per band.
+#[pyfunction]
+#[pyo3(signature = (out, model="full-slip", *, deck=None, preset=None, set=None))]
+pub(crate) fn corrugate<'py>(
+    py: Python<'py>,
+    out: std::path::PathBuf,
+    model: &str,
+    deck: Option<&Bound<'py, PyAny>>,
+    preset: Option<&Bound<'py, PyAny>>,
+    set: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let input = DeckInput::extract(deck, preset, set)?;
+    let model = model.to_string();
+    run_json(py, move || {
+        let d = input.load()?;
+        let m = d.validate()?;
+        let run = wheelrail_io::outputs::corrugate::prepare(&d, &m, &model, &out)?;
+        let o = run.run(&mut |_, _| std::ops::ControlFlow::Continue(()))?;
+        let (c, g): (Vec<f64>, Vec<f64>) = o.growth_db_per_pass.iter().copied().unzip();
+        Ok(serde_json::json!({
+            "out": out.display().to_string(),
+            "passes": o.passes,
+            "passes_done": o.passes_done,
+            "resumed_from_pass": o.resumed_from_pass,
+            "band_centre_m": c,
+            "growth_db_per_pass": g,
+        }))
+    })
+}

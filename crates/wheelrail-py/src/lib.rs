@@ -74,5 +74,7 @@ fn _wheelrail(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_case, m)?)?;
     m.add_function(wrap_pyfunction!(solve_cases, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(corrugate, m)?)?;
     Ok(())
 }

@@ -143,7 +143,9 @@ pub fn roll_slip_json(
         window_s: t.window_s,
     };
     let r = roll_slip(model, &sim.fit, &opts)?;
-    let env: Vec<serde_json::Value> = r.envelope.iter().map(|(a, b)| json!([a, b])).collect();
+    // two lists, not [t, rms] pairs: a list of pairs is a complex array in Python
+    let env_t: Vec<f64> = r.envelope.iter().map(|e| e.0).collect();
+    let env_q: Vec<f64> = r.envelope.iter().map(|e| e.1).collect();
     let rate = if r.growth_rate_per_s.is_finite() {
         json!(r.growth_rate_per_s)
     } else {
@@ -166,7 +168,7 @@ pub fn roll_slip_json(
             "friction_law": t.friction_law,
             "mean_slip_fraction": r.mean_slip_fraction,
             "steady_q": {"qx_n": r.steady_q[0], "qy_n": r.steady_q[1], "mz_nm": r.steady_q[2]},
-            "envelope_qy_rms_n": env,
+            "envelope": {"time_s": env_t, "qy_rms_n": env_q},
             "kick": {"force_n": t.kick_force_n, "duration_s": t.kick_duration_s},
             "window_s": t.window_s,
         },

@@ -63,6 +63,8 @@ __all__ = [
     "presets",
     "receptance",
     "response",
+    "simulate",
+    "corrugate",
     "solve_case",
     "solve_cases",
     "stability",
@@ -97,6 +99,7 @@ COMPLEX_KEYS: Mapping[str, tuple] = {
         "p22_w_per_m",
     ),
     "sweep": ("response.*",),
+    "simulate": ("harmonic.*",),
 }
 
 #: A deck: a TOML file (path) or a dict of deck tables (``{"contact": {"conformity":
@@ -547,3 +550,64 @@ def sweep(
         set=set,
     )
     return combine(cases, solve_cases(cases, threads=threads))
+
+
+def simulate(
+    model: str = "full-slip",
+    duration_s: Optional[float] = None,
+    *,
+    roll_slip: bool = False,
+    csv: "Optional[Union[str, os.PathLike[str]]]" = None,
+    deck: DeckLike = None,
+    preset: Optional[str] = None,
+    set: SetLike = None,
+) -> Result:
+    """One nonlinear wheel pass in the time domain over the deck's sinusoidal ripple
+    (``wheelrail simulate --json``; ``roll_slip=True``: ``--roll-slip``). Releases the GIL.
+
+    Returns
+    -------
+    Result
+        ``harmonic``: ``freq_hz`` (V/lambda) and complex amplitudes ``p_n``, ``qx_n``,
+        ``qy_n``, ``r_theta_m``, ``w_w`` (the keys, units and phase reference of
+        :func:`response`'s combined response), ``mz_nm``, ``w_slip_w``,
+        ``contact_offset_m``, ``w2_m``, ``w3_m``, ``phi_rad``; ``summary``, ``energy_j``,
+        ``rail_fit``, ``step_s``, ``steps``, ``deck``. With ``roll_slip``: ``roll_slip``
+        (``growth_rate_per_s``, ``peak_rms_n``, ``final_rms_n``, ``final_over_peak``,
+        ``grows``, ``envelope``). With ``csv`` the time histories are written there.
+    """
+    return _wrap(
+        _native.simulate(
+            model,
+            duration_s,
+            roll_slip=roll_slip,
+            csv=None if csv is None else os.fspath(csv),
+            deck=_deck_arg(deck),
+            preset=preset,
+            set=set,
+        )
+    )
+
+
+def corrugate(
+    out: "Union[str, os.PathLike[str]]",
+    model: str = "full-slip",
+    *,
+    deck: DeckLike = None,
+    preset: Optional[str] = None,
+    set: SetLike = None,
+) -> Result:
+    """Corrugation growth over many passes written to the directory ``out``
+    (``wheelrail corrugate --out DIR``): resumable, the same files as the command line.
+
+    Returns
+    -------
+    Result
+        ``passes``, ``passes_done``, ``resumed_from_pass``, ``band_centre_m`` and
+        ``growth_db_per_pass`` (lists of float).
+    """
+    return _wrap(
+        _native.corrugate(
+            os.fspath(out), model, deck=_deck_arg(deck), preset=preset, set=set
+        )
+    )

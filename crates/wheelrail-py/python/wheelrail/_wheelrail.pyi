@@ -143,3 +143,21 @@ def solve_case(cases: SweepCases, i: int) -> dict[str, Any]: ...
 def solve_cases(
     cases: SweepCases, indices: Optional[Sequence[int]] = None, *, threads: Optional[int] = None
 ) -> list[dict[str, Any]]: ...
+def simulate(
+    model: str = "full-slip",
+    duration_s: Optional[float] = None,
+    *,
+    roll_slip: bool = False,
+    csv: Optional[str] = None,
+    deck: _Deck = None,
+    preset: Optional[str] = None,
+    set: _Set = None,
+) -> dict[str, Any]: ...
+def corrugate(
+    out: str,
+    model: str = "full-slip",
+    *,
+    deck: _Deck = None,
+    preset: Optional[str] = None,
+    set: _Set = None,
+) -> dict[str, Any]: ...
