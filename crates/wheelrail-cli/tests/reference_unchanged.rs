@@ -17,6 +17,12 @@
 //! and two-point outputs move by ≤ 7e-13 of each output array's scale. So every output is
 //! now compared relative to that scale, to 1e-12; the exact bit-for-bit comparison of the
 //! asymptotics change itself is in the commit that introduced it.
+//!
+//! Issue 13 added deck keys (`support.damping` and its reference frequencies, the
+//! time-domain `ripple.wavelength_m`, `ripple.ramp_periods`, `[simulate]`, `[corrugate]`):
+//! keys of the echoed deck that the fixture does not have are dropped before comparing
+//! (additions are the contract's allowed change); every key of the fixture must still be
+//! there with its value.
 
 use std::path::Path;
 use std::process::Command;
@@ -40,6 +46,16 @@ fn fixture(name: &str) -> serde_json::Value {
         .join(name);
     let text = std::fs::read_to_string(&p).expect("fixture");
     serde_json::from_str(&text).expect("fixture JSON")
+}
+
+/// Drop the keys of `now` (recursively in objects) that `fixture` does not have.
+fn keep_fixture_keys(now: &mut serde_json::Value, fixture: &serde_json::Value) {
+    if let (Some(n), Some(f)) = (now.as_object_mut(), fixture.as_object()) {
+        n.retain(|k, _| f.contains_key(k));
+        for (k, v) in n.iter_mut() {
+            keep_fixture_keys(v, &f[k]);
+        }
+    }
 }
 
 /// Largest |number| in a value (the scale of an output array).
@@ -160,10 +176,14 @@ fn reference_outputs_unchanged_by_the_asymptotics() {
         {
             w.remove("conicity_rad");
         }
+        let fix = fixture(&name);
+        if let (Some(d), Some(fd)) = (now.get_mut("deck"), fix.get("deck")) {
+            keep_fixture_keys(d, fd);
+        }
         let w = if name.starts_with("stability") {
-            worst(&now, &fixture(&name), &name)
+            worst(&now, &fix, &name)
         } else {
-            worst_scaled(&now, &fixture(&name), &name)
+            worst_scaled(&now, &fix, &name)
         };
         assert!(w <= 1e-12, "{name}: relative difference {w:e}");
     }
