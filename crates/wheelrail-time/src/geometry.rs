@@ -234,8 +234,8 @@ impl Contact {
     /// loads of §3.4 and the creepages of §3.3 the Q_y parts cancel exactly (the rail's
     /// power from Q_y is −Q_y v_t), and the small-angle carriage of the centre leaves
     /// P_drive − (W + P_rail + dU_H/dt) = −P φ φ̇ (cos a ∂c_y/∂φ − sin a ∂c_z/∂φ)
-    /// = P φ φ̇ (ρ cos a − n̂(a)·s) (W), s the ripple's centre shift, for rail roll φ = u[2]
-    /// and roll rate φ̇ = u̇[2].
+    /// = P φ φ̇ (ρ cos a − n̂(a)·s) (W), s the ripple's centre shift, for rail roll φ = `u[2]`
+    /// and roll rate φ̇ = `u̇[2]`.
     pub fn geometric_power(
         &self,
         kin: &Kinematics,

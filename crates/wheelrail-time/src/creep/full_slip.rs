@@ -114,7 +114,7 @@ impl FullSlipTable {
     }
 
     /// Whether the scaled pole (X, Y) = (x_p/a, y_p/b) is in the table's range,
-    /// |P| ≥ [`TABLE_MIN_POLE`].
+    /// |P| ≥ `TABLE_MIN_POLE` (1.05).
     pub fn covers(&self, x: f64, y: f64) -> bool {
         x.hypot(y) >= TABLE_MIN_POLE
     }
