@@ -12,17 +12,14 @@ SMALL = {
 }
 
 
-def _c(x):
-    return complex(np.asarray(x, dtype=np.complex128).reshape(-1)[0])
-
-
 def test_simulate_harmonic_equals_response_on_the_causal_deck():
     s = wheelrail.simulate("full-slip", set=SMALL)
     h = s["harmonic"]
     assert abs(h["freq_hz"] - 556.0) < 1e-9
     r = wheelrail.response("high-spin", freq_hz=[556.0, 600.0], set=SMALL)
     for k in ["p_n", "qx_n", "qy_n", "r_theta_m", "w_w"]:
-        t, f = _c(h[k]), complex(r["response"][k][0])
+        t, f = h[k], complex(r["response"][k][0])
+        assert isinstance(t, complex), k
         assert abs(abs(t) / abs(f) - 1) < 0.01, k
         assert abs(np.degrees(np.angle(t / f))) < 1.0, k
 

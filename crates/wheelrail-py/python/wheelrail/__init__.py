@@ -575,8 +575,9 @@ def simulate(
         ``rail_fit``, ``step_s``, ``steps``, ``deck``. With ``roll_slip``: ``roll_slip``
         (``growth_rate_per_s``, ``peak_rms_n``, ``final_rms_n``, ``final_over_peak``,
         ``grows``, ``envelope``). With ``csv`` the time histories are written there.
+        The harmonic amplitudes are Python ``complex`` scalars.
     """
-    return _wrap(
+    res = _wrap(
         _native.simulate(
             model,
             duration_s,
@@ -587,6 +588,13 @@ def simulate(
             set=set,
         )
     )
+    # one [re, im] pair per key arrives as a float64 (2,) array: make it a complex scalar
+    h = res.get("harmonic")
+    if isinstance(h, dict):
+        for k, v in list(h.items()):
+            if isinstance(v, np.ndarray) and v.shape == (2,) and v.dtype == np.float64:
+                h[k] = complex(v[0], v[1])
+    return res
 
 
 def corrugate(
