@@ -217,6 +217,7 @@
     fig2: { busy: false, again: false, t0: 0, run: runFig2 },
     map: { busy: false, again: false, t0: 0, run: runMap, key: null },
   };
+  W.busy = () => jobs.fig2.busy || jobs.map.busy;
   async function schedule(kind, t0) {
     const j = jobs[kind];
     if (j.busy) { j.again = true; j.t0 = Math.min(j.t0 || t0, t0); return; }

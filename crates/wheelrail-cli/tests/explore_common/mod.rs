@@ -92,8 +92,38 @@ pub fn request(addr: &str, method: &str, path: &str, body: &[u8]) -> HttpRespons
     s.write_all(head.as_bytes()).expect("write head");
     // a server may answer (413) before reading a large body: ignore a broken pipe
     let _ = s.write_all(body);
+    // read the head, then exactly Content-Length bytes (a server may keep the connection
+    // open despite `Connection: close`), the chunks, or up to EOF
     let mut raw = Vec::new();
-    let _ = s.read_to_end(&mut raw);
+    let mut buf = [0u8; 65536];
+    let mut need: Option<usize> = None;
+    loop {
+        if need.is_none() {
+            if let Some(end) = raw.windows(4).position(|w| w == b"\r\n\r\n") {
+                let head = String::from_utf8_lossy(&raw[..end]).to_ascii_lowercase();
+                let len = head
+                    .lines()
+                    .find_map(|l| l.strip_prefix("content-length:"))
+                    .and_then(|v| v.trim().parse::<usize>().ok());
+                need = Some(match len {
+                    Some(n) => end + 4 + n,
+                    None => usize::MAX,
+                });
+            }
+        }
+        if let Some(n) = need {
+            if raw.len() >= n {
+                break;
+            }
+            if n == usize::MAX && raw.ends_with(b"\r\n0\r\n\r\n") {
+                break;
+            }
+        }
+        match s.read(&mut buf) {
+            Ok(0) | Err(_) => break,
+            Ok(k) => raw.extend_from_slice(&buf[..k]),
+        }
+    }
     parse_response(&raw)
 }
 
