@@ -116,6 +116,24 @@ fn growth_map_is_the_response_w_at_each_conformity() {
 }
 
 #[test]
+fn fields_keep_a_subset_of_the_same_json() {
+    let srv = ServerProcess::start();
+    let body = json!({"freq": "20:2500:20"});
+    let full = post(&srv.addr, "response", &body).json();
+    let mut sub_body = body.clone();
+    sub_body["fields"] = json!(["frequency_hz", "response"]);
+    let sub = post(&srv.addr, "response", &sub_body).json();
+    let keys: Vec<&String> = sub.as_object().expect("object").keys().collect();
+    assert_eq!(keys, ["frequency_hz", "response"]);
+    assert_eq!(sub["response"], full["response"]);
+    assert_eq!(sub["frequency_hz"], full["frequency_hz"]);
+    sub_body["fields"] = json!(["nope"]);
+    let r = post(&srv.addr, "response", &sub_body);
+    assert_eq!(r.status, 400);
+    assert!(r.text().contains("`nope` is not a key"), "{}", r.text());
+}
+
+#[test]
 fn bad_input_is_400_with_the_cli_message() {
     let srv = ServerProcess::start();
     let cases: Vec<(&str, serde_json::Value, Vec<&str>)> = vec![

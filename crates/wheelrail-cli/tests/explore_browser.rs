@@ -182,8 +182,13 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// The redraw timings recorded by the page since index `from`.
 fn timings(d: &Driver, kind: &str, from: usize) -> Vec<f64> {
+    timings_of(d, kind, from, "total_ms")
+}
+
+/// One field (`total_ms`, `fetch_ms`: request to answer, `draw_ms`: answer to drawn).
+fn timings_of(d: &Driver, kind: &str, from: usize, field: &str) -> Vec<f64> {
     d.exec(&format!(
-        "return window.wheelrail.timings.{kind}.slice({from}).map(t => t.total_ms)"
+        "return window.wheelrail.timings.{kind}.slice({from}).map(t => t.{field})"
     ))
     .as_array()
     .expect("timings")
@@ -299,9 +304,14 @@ fn the_page_in_headless_chromium() {
     let bytes = base64_decode(png.as_str().expect("base64 PNG"));
     assert_eq!(&bytes[1..4], b"PNG");
     std::fs::write(out.join("page.png"), &bytes).expect("write page.png");
+    let part = |kind: &str, from: usize, field: &str| median(timings_of(&d, kind, from, field));
     let report = json!({
         "fig2_ms": fig2_ms, "fig2_median_ms": median(fig2_ms.clone()), "fig2_points": 500,
+        "fig2_fetch_median_ms": part("fig2", n0, "fetch_ms"),
+        "fig2_draw_median_ms": part("fig2", n0, "draw_ms"),
         "map_ms": map_ms, "map_median_ms": median(map_ms.clone()), "map_points": 81 * 500,
+        "map_fetch_median_ms": part("map", m0, "fetch_ms"),
+        "map_draw_median_ms": part("map", m0, "draw_ms"),
         "profile": if cfg!(debug_assertions) { "dev" } else { "release" },
     });
     std::fs::write(out.join("timings.json"), report.to_string()).expect("write timings");

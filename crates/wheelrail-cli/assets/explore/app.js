@@ -247,7 +247,8 @@
     let resp;
     try {
       const tf = performance.now();
-      resp = await post("response", req);
+      // the CLI's JSON, top-level keys the page draws only (the same numbers)
+      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"] }, req));
       const tr = performance.now();
       showError("");
       W.lastResponse = resp; W.lastRequest = req;
@@ -412,11 +413,38 @@
     if (t >= 0) return [255 - 200 * t, 255 - 130 * t, 255 - 40 * t];
     return [255 + 62 * t, 255 + 230 * t, 255 + 220 * t];
   }
+  let mapBase = null; // { data, canvas }: the map without the overlays, drawn once per map
   function drawMap() {
     const m = W.lastMap;
-    const c = $("map"), g = c.getContext("2d");
+    const c = $("map");
+    if (!m) { c.getContext("2d").clearRect(0, 0, c.width, c.height); return; }
+    if (!mapBase || mapBase.data !== m) {
+      const base = document.createElement("canvas");
+      base.width = c.width; base.height = c.height;
+      drawMapBase(base, m);
+      mapBase = { data: m, canvas: base };
+    }
+    const g = c.getContext("2d");
     g.clearRect(0, 0, c.width, c.height);
-    if (!m) return;
+    g.drawImage(mapBase.canvas, 0, 0);
+    const f = m.frequency_hz, ks = m.conformity, z = m.re_w_w;
+    const nf = f.length, nk = ks.length;
+    const X = (i) => MAP.x0 + ((i + 0.5) * MAP.w) / nf;
+    const Y = (j) => MAP.y0 + MAP.h - ((j + 0.5) * MAP.h) / nk;
+    const ky = (k) => MAP.y0 + MAP.h - (MAP.h * (k - ks[0])) / (ks[nk - 1] - ks[0]);
+    // the current K
+    const kNow = value("contact.conformity");
+    if (kNow >= ks[0] && kNow <= ks[nk - 1]) {
+      g.setLineDash([6, 4]); g.strokeStyle = "#000"; g.lineWidth = 1; g.beginPath(); g.moveTo(MAP.x0, ky(kNow)); g.lineTo(MAP.x0 + MAP.w, ky(kNow)); g.stroke(); g.setLineDash([]);
+    }
+    if (mapCursor) {
+      const [i, j] = mapCursor;
+      g.strokeStyle = "#333"; g.strokeRect(X(i) - 3, Y(j) - 3, 6, 6);
+      $("map-readout").textContent = "f = " + fmt(f[i]) + " Hz, K = " + fmt(ks[j]) + ": Re W′ = " + fmt(z[j][i]) + " W (" + (z[j][i] < 0 ? "grows" : "decays") + ")";
+    }
+  }
+  function drawMapBase(c, m) {
+    const g = c.getContext("2d");
     const f = m.frequency_hz, ks = m.conformity, z = m.re_w_w;
     const nf = f.length, nk = ks.length;
     let zmax = 0;
@@ -471,16 +499,6 @@
     g.save(); g.translate(14, MAP.y0 + MAP.h / 2 + 20); g.rotate(-Math.PI / 2); g.fillText("K (–)", 0, 0); g.restore();
     g.fillStyle = "#c1121f"; g.fillText("red: Re W′ < 0 (grows)", MAP.x0 + MAP.w - 290, MAP.y0 + MAP.h + 32);
     g.fillStyle = "#1d3557"; g.fillText("blue: Re W′ > 0 (decays)", MAP.x0 + MAP.w - 150, MAP.y0 + MAP.h + 32);
-    // the current K
-    const kNow = value("contact.conformity");
-    if (kNow >= ks[0] && kNow <= ks[nk - 1]) {
-      g.setLineDash([6, 4]); g.strokeStyle = "#000"; g.beginPath(); g.moveTo(MAP.x0, ky(kNow)); g.lineTo(MAP.x0 + MAP.w, ky(kNow)); g.stroke(); g.setLineDash([]);
-    }
-    if (mapCursor) {
-      const [i, j] = mapCursor;
-      g.strokeStyle = "#333"; g.strokeRect(X(i) - 3, Y(j) - 3, 6, 6);
-      $("map-readout").textContent = "f = " + fmt(f[i]) + " Hz, K = " + fmt(ks[j]) + ": Re W′ = " + fmt(z[j][i]) + " W (" + (z[j][i] < 0 ? "grows" : "decays") + ")";
-    }
   }
   function mapCellAt(px, py) {
     const m = W.lastMap; if (!m) return null;

@@ -3,6 +3,10 @@
 //! answered with exactly the command line's `--json` output, built by the same
 //! `wheelrail_io` functions from a deck assembled in the same order (reference → preset →
 //! deck → `set`), and the same messages for bad input.
+//!
+//! `"fields": [KEY, …]` (any command) keeps only those top-level keys of the JSON (the
+//! same keys and numbers, fewer of them: the page asks `response` for the combined
+//! series only, a third of the bytes).
 
 use serde::Deserialize;
 use wheelrail::case::ContactModel;
@@ -60,6 +64,8 @@ pub struct Request {
     pub max_freq_hz: Option<f64>,
     /// Conformities of `growth-map`, `START:STOP:N` (linear, –).
     pub ks: Option<String>,
+    /// Keep only these top-level keys of the answer.
+    pub fields: Option<Vec<String>>,
 }
 
 /// Which request fields each command reads (the others are refused, as the command line
@@ -95,6 +101,7 @@ fn present(r: &Request) -> Vec<&'static str> {
     add(r.sweep, "sweep");
     add(r.max_freq_hz.is_some(), "max_freq_hz");
     add(r.ks.is_some(), "ks");
+    add(r.fields.is_some(), "fields");
     v
 }
 
@@ -166,7 +173,10 @@ pub fn handle(command: &str, body: &[u8]) -> Result<Answer, Failure> {
         serde_json::from_str(text).map_err(|e| usage(format!("bad JSON request: {e}")))?
     };
     let allowed = fields_of(command);
-    if let Some(f) = present(&req).into_iter().find(|f| !allowed.contains(f)) {
+    if let Some(f) = present(&req)
+        .into_iter()
+        .find(|f| !allowed.contains(f) && *f != "fields")
+    {
         return Err(usage(format!(
             "`{f}` does not apply to `{command}`; allowed: {}",
             allowed.join(", ")
@@ -174,7 +184,17 @@ pub fn handle(command: &str, body: &[u8]) -> Result<Answer, Failure> {
     }
     let deck = load_deck(&req)?;
     let warnings = deck.unit_slip_warnings();
-    let v = run(command, &req, &deck)?;
+    let mut v = run(command, &req, &deck)?;
+    if let (Some(keep), serde_json::Value::Object(map)) = (&req.fields, &mut v) {
+        if let Some(bad) = keep.iter().find(|k| !map.contains_key(k.as_str())) {
+            return Err(usage(format!(
+                "fields: `{}` is not a key of `{command}`'s JSON; keys: {}",
+                bad.chars().take(40).collect::<String>(),
+                map.keys().cloned().collect::<Vec<_>>().join(", ")
+            )));
+        }
+        map.retain(|k, _| keep.contains(k));
+    }
     Ok(Answer {
         json: out::json_string(&v).map_err(Failure::from)?,
         warnings,
