@@ -63,7 +63,10 @@ impl Driver {
                     break;
                 }
             }
-            assert!(t0.elapsed() < Duration::from_secs(30), "chromedriver did not start");
+            assert!(
+                t0.elapsed() < Duration::from_secs(30),
+                "chromedriver did not start"
+            );
             std::thread::sleep(Duration::from_millis(100));
         }
         let mut d = Driver {
@@ -242,8 +245,15 @@ fn the_page_in_headless_chromium() {
     let fig2_ms = timings(&d, "fig2", n0);
 
     // 2. the plotted values equal the CLI's JSON for the same deck (to 1e-12: |z| in JS)
-    let url = d.exec("return location.search").as_str().unwrap_or("").to_string();
-    assert!(url.contains("contact.conformity=56"), "state in the URL: {url}");
+    let url = d
+        .exec("return location.search")
+        .as_str()
+        .unwrap_or("")
+        .to_string();
+    assert!(
+        url.contains("contact.conformity=56"),
+        "state in the URL: {url}"
+    );
     let (code, stdout, stderr) = cli(&[
         "--set",
         "contact.conformity=56",
@@ -256,7 +266,16 @@ fn the_page_in_headless_chromium() {
     ]);
     assert_eq!(code, 0, "{stderr}");
     let cli_json: Value = serde_json::from_str(&stdout).expect("CLI JSON");
-    for q in ["p_n", "qx_n", "qy_n", "w2_m", "w3_m", "phi_rad", "r_theta_m", "w_w"] {
+    for q in [
+        "p_n",
+        "qx_n",
+        "qy_n",
+        "w2_m",
+        "w3_m",
+        "phi_rad",
+        "r_theta_m",
+        "w_w",
+    ] {
         let plotted = d.exec(&format!("return window.wheelrail.plots.{q}.data"));
         let f = plotted[0].as_array().expect("x");
         let amp = plotted[1].as_array().expect("amplitude");
@@ -270,7 +289,10 @@ fn the_page_in_headless_chromium() {
         for (a, c) in amp.iter().zip(z) {
             let want = c[0].as_f64().expect("re").hypot(c[1].as_f64().expect("im"));
             let got = a.as_f64().expect("plotted amplitude");
-            assert!((got - want).abs() <= 1e-12 * want, "{q}: plotted {got}, CLI {want}");
+            assert!(
+                (got - want).abs() <= 1e-12 * want,
+                "{q}: plotted {got}, CLI {want}"
+            );
         }
     }
 
@@ -288,7 +310,11 @@ fn the_page_in_headless_chromium() {
 
     // 4. a bad value shows the CLI's message
     let num = d.element("#ctl-contact-conformity-num");
-    d.call("POST", &d.s(&format!("/element/{num}/clear")), Some(json!({})));
+    d.call(
+        "POST",
+        &d.s(&format!("/element/{num}/clear")),
+        Some(json!({})),
+    );
     d.keys(&num, "0.5\u{E004}"); // Tab: the change event
     d.wait(
         "return document.getElementById('error').textContent.length > 0",
@@ -297,7 +323,10 @@ fn the_page_in_headless_chromium() {
     let shown = d.exec("return document.getElementById('error').textContent");
     let (code, _, stderr) = cli(&["--set", "contact.conformity=0.5", "response", "--json"]);
     assert_eq!(code, 2);
-    assert_eq!(shown.as_str().map(|s| format!("{s}\n")), Some(stderr.clone()));
+    assert_eq!(
+        shown.as_str().map(|s| format!("{s}\n")),
+        Some(stderr.clone())
+    );
 
     // 5. screenshot and timings as artefacts
     let png = d.call("GET", &d.s("/screenshot"), None);
@@ -318,6 +347,9 @@ fn the_page_in_headless_chromium() {
     println!("explore redraw timings (change → drawn): {report}");
     // a coarse guard against a pathological slowdown; the targets (50 ms, 100 ms) are
     // reported, not asserted, on a shared 2-core machine
-    assert!(median(fig2_ms) < 1000.0 && median(map_ms) < 2000.0, "{report}");
+    assert!(
+        median(fig2_ms) < 1000.0 && median(map_ms) < 2000.0,
+        "{report}"
+    );
     let _ = std::fs::remove_dir_all(&profile);
 }

@@ -179,7 +179,9 @@ fn respond(rq: tiny_http::Request, status: u16, content_type: &str, body: Vec<u8
 }
 
 fn error_body(message: &str) -> Vec<u8> {
-    serde_json::json!({ "error": message }).to_string().into_bytes()
+    serde_json::json!({ "error": message })
+        .to_string()
+        .into_bytes()
 }
 
 const JSON: &str = "application/json; charset=utf-8";
@@ -280,10 +282,8 @@ fn serve(mut rq: tiny_http::Request, limiter: &Limiter) {
     }
     let name = if path == "/" || path == "/index.html" {
         "index.html"
-    } else if let Some(n) = path.strip_prefix("/assets/") {
-        n
     } else {
-        ""
+        path.strip_prefix("/assets/").unwrap_or_default()
     };
     match assets::get(name) {
         Some((ct, bytes)) => respond(rq, 200, ct, bytes.to_vec()),
