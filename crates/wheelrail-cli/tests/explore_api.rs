@@ -13,6 +13,11 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
     vec![
         ("contact", json!({}), vec!["contact", "--json"]),
         (
+            "deck",
+            json!({"set": {"support.pad": "hard"}}),
+            vec!["--set", "support.pad=hard", "deck", "--json"],
+        ),
+        (
             "contact",
             json!({"preset": "paper-1997", "set": {"contact.conformity": 21}}),
             vec![
@@ -162,6 +167,16 @@ fn growth_map_is_the_response_w_at_each_conformity() {
         let (a, b) = (a[0].as_f64().expect("re"), b.as_f64().expect("map"));
         assert!((a - b).abs() <= 1e-12 * a.abs().max(1e-30), "{a} vs {b}");
     }
+}
+
+#[test]
+fn deck_toml_is_the_cli_deck_text() {
+    let srv = ServerProcess::start();
+    let r = post(&srv.addr, "deck-toml", &json!({"preset": "paper-1997"}));
+    assert_eq!(r.status, 200, "{}", r.text());
+    let (code, stdout, _) = cli(&["--preset", "paper-1997", "deck"]);
+    assert_eq!(code, 0);
+    assert_eq!(r.json()["toml"].as_str(), Some(stdout.as_str()));
 }
 
 #[test]

@@ -258,7 +258,7 @@
       W.timings.fig2.push({ total_ms: t1 - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: resp.frequency_hz.length });
       W.ready.fig2 = true;
       $("status").textContent = "response redrawn in " + (t1 - t0).toFixed(1) + " ms (" + resp.frequency_hz.length + " frequencies)";
-      post("deck", { set: req.set }).then((d) => { $("deck-toml").textContent = d.toml; W.toml = d.toml; }, () => {});
+      post("deck-toml", { set: req.set }).then((d) => { $("deck-toml").textContent = d.toml; W.toml = d.toml; }, () => {});
     } catch (e) {
       showError(e.message);
     }
@@ -297,7 +297,7 @@
     const u = unit === "-" ? "–" : unit;
     const opts = {
       title: name + " (" + u + ")", width: plotWidth(), height: 210,
-      scales: { x: { time: false, distr: 3 }, y: { distr: 3 }, ph: { range: [-180, 180] } },
+      scales: { x: { time: false, distr: 3, range: (u, lo, hi) => [lo, hi] }, y: { distr: 3 }, ph: { range: [-180, 180] } },
       axes: [
         { label: "frequency (Hz)", values: tickFmt },
         { scale: "y", label: "|" + name + "| (" + u + ")", size: 70, values: tickFmt },
@@ -322,7 +322,7 @@
     const div = el("div", { class: "plot", id: "plot-wterms", role: "img", "aria-label": "the six W′ terms over frequency" });
     $("wterms").appendChild(div);
     return new uPlot({
-      width: Math.max(600, $("wterms").clientWidth - 4), height: 260, scales: { x: { time: false, distr: 3 } },
+      width: Math.max(600, $("wterms").clientWidth - 4), height: 260, scales: { x: { time: false, distr: 3, range: (u, lo, hi) => [lo, hi] } },
       axes: [{ label: "frequency (Hz)", values: tickFmt }, { label: "Re of the term (W)", size: 70, values: tickFmt }],
       series,
     }, [[1, 2]].concat(series.slice(1).map(() => [0, 0])), div);

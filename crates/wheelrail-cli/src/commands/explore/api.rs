@@ -24,7 +24,7 @@ pub const MAX_MAP_POINTS: usize = 400_000;
 pub const MAX_MAP_KS: usize = 401;
 
 /// The commands served under `/api/`.
-pub const COMMANDS: [&str; 8] = [
+pub const COMMANDS: [&str; 9] = [
     "contact",
     "receptance",
     "creep",
@@ -33,6 +33,7 @@ pub const COMMANDS: [&str; 8] = [
     "stability",
     "growth-map",
     "deck",
+    "deck-toml",
 ];
 
 /// A request body. Unknown fields are refused with the list of known ones.
@@ -72,7 +73,7 @@ pub struct Request {
 /// refuses an option a command does not have).
 fn fields_of(command: &str) -> &'static [&'static str] {
     match command {
-        "contact" | "deck" => &["preset", "deck", "set"],
+        "contact" | "deck" | "deck-toml" => &["preset", "deck", "set"],
         "receptance" => &["preset", "deck", "set", "freq", "freq_linear"],
         "creep" => &["preset", "deck", "set", "model", "freq_hz"],
         "response" => &["preset", "deck", "set", "model", "freq", "freq_linear"],
@@ -304,9 +305,15 @@ fn ks_of(spec: Option<&str>) -> Result<Vec<f64>, Failure> {
 
 fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, Failure> {
     let v = match command {
+        // `wheelrail deck --json`
         "deck" => {
             deck.validate().map_err(CliError::from)?;
-            serde_json::json!({"deck": deck.to_json(), "toml": deck.to_toml()})
+            deck.to_json()
+        }
+        // `wheelrail deck` (TOML) as {"toml": TEXT}, for the page's "download deck"
+        "deck-toml" => {
+            deck.validate().map_err(CliError::from)?;
+            serde_json::json!({ "toml": deck.to_toml() })
         }
         "contact" => {
             let m = deck.validate().map_err(CliError::from)?;
@@ -348,7 +355,9 @@ fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, F
                 return Err(usage(format!("--max-freq-hz {max} must be > 10 Hz")));
             }
             let models: Vec<ContactModel> = match &req.models {
+                // as the command line without --model: all three
                 None => ContactModel::ALL.to_vec(),
+                Some(names) if names.is_empty() => ContactModel::ALL.to_vec(),
                 Some(names) => names
                     .iter()
                     .map(|n| {
