@@ -391,9 +391,10 @@ fn concurrent_requests_equal_serial_ones() {
 
 #[test]
 fn requests_above_the_rate_get_429() {
-    // --rate 5: a bucket of 10; 40 quick requests cannot all pass, the first ones do
+    // --rate 5: a bucket of 10; 60 quick requests cannot all pass (unless they took over
+    // 10 s), the first ones do
     let srv = ServerProcess::start_with(&["--rate", "5"]);
-    let codes: Vec<u16> = (0..40)
+    let codes: Vec<u16> = (0..60)
         .map(|_| post(&srv.addr, "deck", &json!({})).status)
         .collect();
     assert!(codes[..5].iter().all(|&c| c == 200), "{codes:?}");
