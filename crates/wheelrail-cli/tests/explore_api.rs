@@ -13,9 +13,21 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
     vec![
         ("contact", json!({}), vec!["contact", "--json"]),
         (
+            "deck",
+            json!({"set": {"support.pad": "hard"}}),
+            vec!["--set", "support.pad=hard", "deck", "--json"],
+        ),
+        (
             "contact",
             json!({"preset": "paper-1997", "set": {"contact.conformity": 21}}),
-            vec!["--preset", "paper-1997", "--set", "contact.conformity=21", "contact", "--json"],
+            vec![
+                "--preset",
+                "paper-1997",
+                "--set",
+                "contact.conformity=21",
+                "contact",
+                "--json",
+            ],
         ),
         (
             "receptance",
@@ -30,22 +42,57 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
         (
             "response",
             json!({"model": "high-spin", "set": {"contact.conformity": 21, "support.pad": "hard"}, "freq": "20:2500:50"}),
-            vec!["--set", "contact.conformity=21", "--set", "support.pad=hard", "response", "--json", "--model", "high-spin", "--freq", "20:2500:50"],
+            vec![
+                "--set",
+                "contact.conformity=21",
+                "--set",
+                "support.pad=hard",
+                "response",
+                "--json",
+                "--model",
+                "high-spin",
+                "--freq",
+                "20:2500:50",
+            ],
         ),
         (
             "response",
             json!({"model": "two-point", "freq": "20:2500:30", "freq_linear": true}),
-            vec!["response", "--json", "--model", "two-point", "--freq", "20:2500:30", "--freq-linear"],
+            vec![
+                "response",
+                "--json",
+                "--model",
+                "two-point",
+                "--freq",
+                "20:2500:30",
+                "--freq-linear",
+            ],
         ),
         (
             "response",
             json!({"model": "low-spin", "deck": "[contact]\nfriction = 0.3\n", "freq": "20:2500:30"}),
-            vec!["--set", "contact.friction=0.3", "response", "--json", "--model", "low-spin", "--freq", "20:2500:30"],
+            vec![
+                "--set",
+                "contact.friction=0.3",
+                "response",
+                "--json",
+                "--model",
+                "low-spin",
+                "--freq",
+                "20:2500:30",
+            ],
         ),
         (
             "response",
             json!({"deck": {"ripple": {"rotation_rad": -3.3e-4}}, "freq": "20:2500:30"}),
-            vec!["--set", "ripple.rotation_rad=-3.3e-4", "response", "--json", "--freq", "20:2500:30"],
+            vec![
+                "--set",
+                "ripple.rotation_rad=-3.3e-4",
+                "response",
+                "--json",
+                "--freq",
+                "20:2500:30",
+            ],
         ),
         (
             "wear-modes",
@@ -55,7 +102,14 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
         (
             "stability",
             json!({"models": ["high-spin"], "max_freq_hz": 2000.0}),
-            vec!["stability", "--json", "--model", "high-spin", "--max-freq-hz", "2000"],
+            vec![
+                "stability",
+                "--json",
+                "--model",
+                "high-spin",
+                "--max-freq-hz",
+                "2000",
+            ],
         ),
     ]
 }
@@ -116,6 +170,34 @@ fn growth_map_is_the_response_w_at_each_conformity() {
 }
 
 #[test]
+fn deck_toml_is_the_cli_deck_text() {
+    let srv = ServerProcess::start();
+    let r = post(&srv.addr, "deck-toml", &json!({"preset": "paper-1997"}));
+    assert_eq!(r.status, 200, "{}", r.text());
+    let (code, stdout, _) = cli(&["--preset", "paper-1997", "deck"]);
+    assert_eq!(code, 0);
+    assert_eq!(r.json()["toml"].as_str(), Some(stdout.as_str()));
+}
+
+#[test]
+fn fields_keep_a_subset_of_the_same_json() {
+    let srv = ServerProcess::start();
+    let body = json!({"freq": "20:2500:20"});
+    let full = post(&srv.addr, "response", &body).json();
+    let mut sub_body = body.clone();
+    sub_body["fields"] = json!(["frequency_hz", "response"]);
+    let sub = post(&srv.addr, "response", &sub_body).json();
+    let keys: Vec<&String> = sub.as_object().expect("object").keys().collect();
+    assert_eq!(keys, ["frequency_hz", "response"]);
+    assert_eq!(sub["response"], full["response"]);
+    assert_eq!(sub["frequency_hz"], full["frequency_hz"]);
+    sub_body["fields"] = json!(["nope"]);
+    let r = post(&srv.addr, "response", &sub_body);
+    assert_eq!(r.status, 400);
+    assert!(r.text().contains("`nope` is not a key"), "{}", r.text());
+}
+
+#[test]
 fn bad_input_is_400_with_the_cli_message() {
     let srv = ServerProcess::start();
     let cases: Vec<(&str, serde_json::Value, Vec<&str>)> = vec![
@@ -166,7 +248,10 @@ fn bad_input_is_400_with_the_cli_message() {
     );
     assert_eq!(r.status, 400);
     let msg = r.json()["error"].as_str().expect("error").to_string();
-    assert!(msg.contains("contact.friction") && msg.contains("<request deck>:2"), "{msg}");
+    assert!(
+        msg.contains("contact.friction") && msg.contains("<request deck>:2"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -174,18 +259,64 @@ fn bad_requests_are_refused_with_a_reason() {
     let srv = ServerProcess::start();
     let cases: Vec<(&str, &[u8], u16, &str)> = vec![
         ("/api/response", b"{not json", 400, "bad JSON request"),
-        ("/api/response", b"{\"bogus\": 1}", 400, "unknown field `bogus`"),
-        ("/api/response", b"{\"freq_hz\": 100}", 400, "`freq_hz` does not apply to `response`"),
-        ("/api/response", b"{\"set\": {\"contact.conformity\": [1]}}", 400, "needs a number or a string"),
-        ("/api/response", b"{\"model\": \"rigid\"}", 400, "unknown model `rigid`"),
-        ("/api/response", b"{\"freq\": \"20:2500:100000\"}", 400, "at most 20000"),
-        ("/api/growth-map", b"{\"model\": \"two-point\"}", 400, "not a single-point model"),
-        ("/api/growth-map", b"{\"ks\": \"20:100:1000\"}", 400, "N out of range"),
-        ("/api/frobnicate", b"{}", 404, "unknown command `frobnicate`"),
+        (
+            "/api/response",
+            b"{\"bogus\": 1}",
+            400,
+            "unknown field `bogus`",
+        ),
+        (
+            "/api/response",
+            b"{\"freq_hz\": 100}",
+            400,
+            "`freq_hz` does not apply to `response`",
+        ),
+        (
+            "/api/response",
+            b"{\"set\": {\"contact.conformity\": [1]}}",
+            400,
+            "needs a number or a string",
+        ),
+        (
+            "/api/response",
+            b"{\"model\": \"rigid\"}",
+            400,
+            "unknown model `rigid`",
+        ),
+        (
+            "/api/response",
+            b"{\"freq\": \"20:2500:100000\"}",
+            400,
+            "at most 20000",
+        ),
+        (
+            "/api/growth-map",
+            b"{\"model\": \"two-point\"}",
+            400,
+            "not a single-point model",
+        ),
+        (
+            "/api/growth-map",
+            b"{\"ks\": \"20:100:1000\"}",
+            400,
+            "N out of range",
+        ),
+        (
+            "/api/frobnicate",
+            b"{}",
+            404,
+            "unknown command `frobnicate`",
+        ),
     ];
     for (path, body, status, needle) in cases {
         let r = request(&srv.addr, "POST", path, body);
-        assert_eq!(r.status, status, "{path} {}: {}", String::from_utf8_lossy(body), r.text());
+        assert_eq!(
+            r.status,
+            status,
+            "{path} {}: {}",
+            String::from_utf8_lossy(body),
+            r.text()
+        );
         let msg = r.json()["error"].as_str().expect("error").to_string();
         assert!(msg.contains(needle), "{path}: {msg:?} lacks {needle:?}");
     }
@@ -201,7 +332,13 @@ fn bad_requests_are_refused_with_a_reason() {
     let page = request(&srv.addr, "GET", "/", b"");
     assert_eq!(page.status, 200);
     assert!(page.text().contains("app.js"));
-    for a in ["app.js", "app.css", "uPlot.iife.min.js", "uPlot.min.css", "uPlot.LICENSE.txt"] {
+    for a in [
+        "app.js",
+        "app.css",
+        "uPlot.iife.min.js",
+        "uPlot.min.css",
+        "uPlot.LICENSE.txt",
+    ] {
         let r = request(&srv.addr, "GET", &format!("/assets/{a}"), b"");
         assert_eq!(r.status, 200, "{a}");
         assert!(!r.body.is_empty(), "{a}");
@@ -254,9 +391,10 @@ fn concurrent_requests_equal_serial_ones() {
 
 #[test]
 fn requests_above_the_rate_get_429() {
-    // --rate 5: a bucket of 10; 40 quick requests cannot all pass, the first ones do
+    // --rate 5: a bucket of 10; 60 quick requests cannot all pass (unless they took over
+    // 10 s), the first ones do
     let srv = ServerProcess::start_with(&["--rate", "5"]);
-    let codes: Vec<u16> = (0..40)
+    let codes: Vec<u16> = (0..60)
         .map(|_| post(&srv.addr, "deck", &json!({})).status)
         .collect();
     assert!(codes[..5].iter().all(|&c| c == 200), "{codes:?}");

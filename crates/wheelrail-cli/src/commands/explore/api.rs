@@ -3,6 +3,10 @@
 //! answered with exactly the command line's `--json` output, built by the same
 //! `wheelrail_io` functions from a deck assembled in the same order (reference → preset →
 //! deck → `set`), and the same messages for bad input.
+//!
+//! `"fields": [KEY, …]` (any command) keeps only those top-level keys of the JSON (the
+//! same keys and numbers, fewer of them: the page asks `response` for the combined
+//! series only, a third of the bytes).
 
 use serde::Deserialize;
 use wheelrail::case::ContactModel;
@@ -20,7 +24,7 @@ pub const MAX_MAP_POINTS: usize = 400_000;
 pub const MAX_MAP_KS: usize = 401;
 
 /// The commands served under `/api/`.
-pub const COMMANDS: [&str; 8] = [
+pub const COMMANDS: [&str; 9] = [
     "contact",
     "receptance",
     "creep",
@@ -29,6 +33,7 @@ pub const COMMANDS: [&str; 8] = [
     "stability",
     "growth-map",
     "deck",
+    "deck-toml",
 ];
 
 /// A request body. Unknown fields are refused with the list of known ones.
@@ -60,17 +65,27 @@ pub struct Request {
     pub max_freq_hz: Option<f64>,
     /// Conformities of `growth-map`, `START:STOP:N` (linear, –).
     pub ks: Option<String>,
+    /// Keep only these top-level keys of the answer.
+    pub fields: Option<Vec<String>>,
 }
 
 /// Which request fields each command reads (the others are refused, as the command line
 /// refuses an option a command does not have).
 fn fields_of(command: &str) -> &'static [&'static str] {
     match command {
-        "contact" | "deck" => &["preset", "deck", "set"],
+        "contact" | "deck" | "deck-toml" => &["preset", "deck", "set"],
         "receptance" => &["preset", "deck", "set", "freq", "freq_linear"],
         "creep" => &["preset", "deck", "set", "model", "freq_hz"],
         "response" => &["preset", "deck", "set", "model", "freq", "freq_linear"],
-        "growth-map" => &["preset", "deck", "set", "model", "freq", "freq_linear", "ks"],
+        "growth-map" => &[
+            "preset",
+            "deck",
+            "set",
+            "model",
+            "freq",
+            "freq_linear",
+            "ks",
+        ],
         "wear-modes" => &["preset", "deck", "set", "freq", "freq_linear"],
         "stability" => &["preset", "deck", "set", "models", "sweep", "max_freq_hz"],
         _ => &[],
@@ -95,6 +110,7 @@ fn present(r: &Request) -> Vec<&'static str> {
     add(r.sweep, "sweep");
     add(r.max_freq_hz.is_some(), "max_freq_hz");
     add(r.ks.is_some(), "ks");
+    add(r.fields.is_some(), "fields");
     v
 }
 
@@ -166,7 +182,10 @@ pub fn handle(command: &str, body: &[u8]) -> Result<Answer, Failure> {
         serde_json::from_str(text).map_err(|e| usage(format!("bad JSON request: {e}")))?
     };
     let allowed = fields_of(command);
-    if let Some(f) = present(&req).into_iter().find(|f| !allowed.contains(f)) {
+    if let Some(f) = present(&req)
+        .into_iter()
+        .find(|f| !allowed.contains(f) && *f != "fields")
+    {
         return Err(usage(format!(
             "`{f}` does not apply to `{command}`; allowed: {}",
             allowed.join(", ")
@@ -174,7 +193,17 @@ pub fn handle(command: &str, body: &[u8]) -> Result<Answer, Failure> {
     }
     let deck = load_deck(&req)?;
     let warnings = deck.unit_slip_warnings();
-    let v = run(command, &req, &deck)?;
+    let mut v = run(command, &req, &deck)?;
+    if let (Some(keep), serde_json::Value::Object(map)) = (&req.fields, &mut v) {
+        if let Some(bad) = keep.iter().find(|k| !map.contains_key(k.as_str())) {
+            return Err(usage(format!(
+                "fields: `{}` is not a key of `{command}`'s JSON; keys: {}",
+                bad.chars().take(40).collect::<String>(),
+                map.keys().cloned().collect::<Vec<_>>().join(", ")
+            )));
+        }
+        map.retain(|k, _| keep.contains(k));
+    }
     Ok(Answer {
         json: out::json_string(&v).map_err(Failure::from)?,
         warnings,
@@ -276,9 +305,15 @@ fn ks_of(spec: Option<&str>) -> Result<Vec<f64>, Failure> {
 
 fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, Failure> {
     let v = match command {
+        // `wheelrail deck --json`
         "deck" => {
             deck.validate().map_err(CliError::from)?;
-            serde_json::json!({"deck": deck.to_json(), "toml": deck.to_toml()})
+            deck.to_json()
+        }
+        // `wheelrail deck` (TOML) as {"toml": TEXT}, for the page's "download deck"
+        "deck-toml" => {
+            deck.validate().map_err(CliError::from)?;
+            serde_json::json!({ "toml": deck.to_toml() })
         }
         "contact" => {
             let m = deck.validate().map_err(CliError::from)?;
@@ -320,7 +355,9 @@ fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, F
                 return Err(usage(format!("--max-freq-hz {max} must be > 10 Hz")));
             }
             let models: Vec<ContactModel> = match &req.models {
+                // as the command line without --model: all three
                 None => ContactModel::ALL.to_vec(),
+                Some(names) if names.is_empty() => ContactModel::ALL.to_vec(),
                 Some(names) => names
                     .iter()
                     .map(|n| {
