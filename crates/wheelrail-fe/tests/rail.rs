@@ -311,6 +311,31 @@ fn patch_length_moves_only_the_real_part_of_h33() {
 }
 
 #[test]
+fn mirror_split_equals_the_union_basis() {
+    // The symmetric/antisymmetric halves (two λ-eigenproblems of about m/2, section_fe.md §3.4)
+    // against one eigenproblem in the union of their bases: the same receptances to 1e-4
+    // (measured 2.5e-5 at 100 Hz: the conditioning of the two complex eigenproblems; the halves
+    // are exactly M-orthogonal by the parity projection).
+    let w = default_wfe();
+    let [s, a] = w.half_sizes();
+    assert!(s > 0 && a > 0 && s + a >= w.reduced_size(), "{s} + {a}");
+    for f in [100.0, 1000.0, 1750.0] {
+        let (r, u) = (w.receptance(f).unwrap(), w.receptance_unsplit(f).unwrap());
+        for (i, j) in [(0, 0), (1, 1), (2, 2), (0, 2)] {
+            assert!(
+                rel(r.h[i][j], u.h[i][j]) < 1e-4,
+                "{f} Hz H{i}{j}: {} vs {}",
+                r.h[i][j],
+                u.h[i][j]
+            );
+        }
+        // Exact decoupling at R: the symmetric half sees no T or M, the other no N.
+        let scale = (r.h[0][0].norm() * r.h[1][1].norm()).sqrt();
+        assert!(r.h[0][1].norm() < 1e-12 * scale, "H23 at {f} Hz");
+    }
+}
+
+#[test]
 fn fingerprint_identifies_the_inputs() {
     let a = wfe(None, 0.01, 0.02);
     let b = wfe(None, 0.01, 0.02);

@@ -103,6 +103,9 @@ pub struct RailWfe {
     reduced: WaveguideSystem,
     phi_b: Mat<f64>,
     solver: WaveSolver,
+    /// The mirror-symmetric (vertical) and antisymmetric (lateral/roll) halves of the reduced
+    /// system (section_fe.md §3.4): their Φ_b and per-frequency solvers.
+    halves: [(Mat<f64>, WaveSolver); 2],
     head_centroid: [f64; 2],
     head_polar_m4: f64,
 }
@@ -212,6 +215,53 @@ fn m_orthonormal(vecs: &[Vec<f64>], m: &Mat<f64>) -> Mat<f64> {
     Mat::<f64>::from_fn(n, basis.len(), |i, j| basis[j][i])
 }
 
+/// The mirror image of every node, y → −y (section_fe.md §3.4): the nearest node to (−y, z),
+/// within the mesh's merge tolerance; an error if the mesh is not mirror-symmetric. O(n²).
+fn mirror_map(mesh: &Mesh) -> Result<Vec<usize>> {
+    mesh.nodes
+        .iter()
+        .map(|&p| {
+            let (j, d) = mesh
+                .nodes
+                .iter()
+                .enumerate()
+                .map(|(j, q)| (j, (q[0] + p[0]).hypot(q[1] - p[1])))
+                .fold((0, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
+            if d <= crate::mesh::GEOMETRY_TOL_M {
+                Ok(j)
+            } else {
+                Err(FeError::SolverFailed {
+                    what: "mirror split of the rail section",
+                    detail: format!(
+                        "no mirror node of ({}, {}) m (nearest {d} m): the mesh is not symmetric",
+                        p[0], p[1]
+                    ),
+                })
+            }
+        })
+        .collect()
+}
+
+/// A zero-size solver (placeholder before the basis is built).
+fn empty_solver() -> Result<WaveSolver> {
+    WaveguideSystem {
+        m: assembly::WaveguideMatrices {
+            k0_aa: Mat::identity(0, 0),
+            k0_bb: Mat::identity(0, 0),
+            k2_aa: Mat::identity(0, 0),
+            k2_bb: Mat::identity(0, 0),
+            c_ab: Mat::zeros(0, 0),
+            m_aa: Mat::zeros(0, 0),
+            m_bb: Mat::zeros(0, 0),
+            pad_y: Mat::zeros(0, 0),
+            pad_z: Mat::zeros(0, 0),
+            pad_q: Vec::new(),
+        },
+        loads: Mat::zeros(0, 3),
+    }
+    .solver()
+}
+
 impl RailWfe {
     /// Mesh the profile, assemble, and build the reduced basis (section_fe.md §3.4).
     /// `foundation = None` is the free rail.
@@ -316,6 +366,10 @@ impl RailWfe {
                 loads: Mat::zeros(0, 3),
             }
             .solver()?,
+            halves: [
+                (Mat::zeros(0, 0), empty_solver()?),
+                (Mat::zeros(0, 0), empty_solver()?),
+            ],
             head_centroid,
             head_polar_m4: ip,
         };
@@ -371,28 +425,45 @@ impl RailWfe {
         let full = &self.full;
         let sigma = (2.0 * std::f64::consts::PI * 10.0f64).powi(2);
         let n_blocks = self.options.basis_krylov_blocks;
+        let mirror = mirror_map(&self.mesh)?;
+        if na != mirror.len() || nb != 2 * mirror.len() {
+            return Err(FeError::SolverFailed {
+                what: "mirror split of the rail section",
+                detail: format!(
+                    "DOF layout n_a = {na}, n_b = {nb} for {} nodes",
+                    mirror.len()
+                ),
+            });
+        }
+        let mirror = &mirror;
         // Block shift-invert Krylov spaces of the railhead loads at each basis wavenumber
         // (section_fe.md §3.4): Y0 = Kσ⁻¹F, Y_{i+1} = Kσ⁻¹ M Y_i, Kσ = K̃(k_j) + K_pad + σM.
-        let per_k: Vec<Result<BasisParts>> =
-            ks.par_iter()
-                .map(|&k| {
-                    let (mut kk, m) = full.real_k_matrices(k, support.as_ref());
-                    let n = na + nb;
-                    for i in 0..n {
-                        for j in 0..n {
-                            kk[(i, j)] += sigma * m[(i, j)];
-                        }
+        // Two Krylov sequences per wavenumber, one per mirror parity of the loads (section_fe.md
+        // §3.4): N (symmetric: u_y odd, u_z and u_x even) and T, M (antisymmetric).
+        let per_k: Vec<Result<[BasisParts; 2]>> = ks
+            .par_iter()
+            .map(|&k| {
+                let (mut kk, m) = full.real_k_matrices(k, support.as_ref());
+                let n = na + nb;
+                for i in 0..n {
+                    for j in 0..n {
+                        kk[(i, j)] += sigma * m[(i, j)];
                     }
-                    let llt =
-                        kk.llt(faer::Side::Lower)
-                            .map_err(|_| FeError::NotPositiveDefinite {
-                                what: "shifted waveguide stiffness",
-                            })?;
-                    let mut block = Mat::<f64>::from_fn(n, 3, |i, j| {
+                }
+                let llt = kk
+                    .llt(faer::Side::Lower)
+                    .map_err(|_| FeError::NotPositiveDefinite {
+                        what: "shifted waveguide stiffness",
+                    })?;
+                let mut halves: [BasisParts; 2] =
+                    [(Vec::new(), Vec::new()), (Vec::new(), Vec::new())];
+                for (half, cols) in [(0usize, &[1usize][..]), (1, &[0, 2][..])] {
+                    let nc = cols.len();
+                    let mut block = Mat::<f64>::from_fn(n, nc, |i, j| {
                         if i < na {
                             0.0
                         } else {
-                            full.loads[(i - na, j)]
+                            full.loads[(i - na, cols[j])]
                         }
                     });
                     let mut va = Vec::new();
@@ -405,12 +476,27 @@ impl RailWfe {
                     };
                     let dot =
                         |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+                    // Parity of the half: +1 symmetric, −1 antisymmetric under P (u_x(−y),
+                    // −u_y(−y), u_z(−y)).
+                    let sign = if half == 0 { 1.0 } else { -1.0 };
                     for _ in 0..n_blocks {
                         llt.solve_in_place(block.as_mut());
+                        // Project on the half's parity, v ← (v + sign·Pv)/2: K_σ⁻¹M amplifies
+                        // the round-off of the other parity (its lower modes) at every step.
+                        for j in 0..block.ncols() {
+                            let v: Vec<f64> = (0..n).map(|i| block[(i, j)]).collect();
+                            for (i, &mi) in mirror.iter().enumerate() {
+                                block[(i, j)] = 0.5 * (v[i] + sign * v[mi]);
+                                block[(na + 2 * i, j)] =
+                                    0.5 * (v[na + 2 * i] - sign * v[na + 2 * mi]);
+                                block[(na + 2 * i + 1, j)] =
+                                    0.5 * (v[na + 2 * i + 1] + sign * v[na + 2 * mi + 1]);
+                            }
+                        }
                         // M-orthonormalise the block against everything kept (two passes).
-                        let mut next = Mat::<f64>::zeros(n, 3);
+                        let mut next = Mat::<f64>::zeros(n, nc);
                         let mut n_new = 0;
-                        for j in 0..3 {
+                        for j in 0..nc {
                             let mut v: Vec<f64> = (0..n).map(|i| block[(i, j)]).collect();
                             let n0 = dot(&mvec(&v), &v).max(0.0).sqrt();
                             for _ in 0..2 {
@@ -440,39 +526,91 @@ impl RailWfe {
                         if n_new == 0 {
                             break;
                         }
-                        block = next;
+                        block = next.subcols(0, n_new).to_owned();
                     }
-                    Ok((va, vb))
-                })
-                .collect();
-        let mut all_a = Vec::new();
-        let mut all_b = Vec::new();
+                    halves[half] = (va, vb);
+                }
+                Ok(halves)
+            })
+            .collect();
+        let mut sets: [BasisParts; 2] = [(Vec::new(), Vec::new()), (Vec::new(), Vec::new())];
         for r in per_k {
-            let (va, vb) = r?;
-            all_a.extend(va);
-            all_b.extend(vb);
+            for (set, (va, vb)) in sets.iter_mut().zip(r?) {
+                set.0.extend(va);
+                set.1.extend(vb);
+            }
         }
-        let phi_a = m_orthonormal(&all_a, &self.full.m.m_aa);
-        let phi_b = m_orthonormal(&all_b, &self.full.m.m_bb);
+        let mut union_a = Vec::new();
+        let mut union_b = Vec::new();
+        for (h, (va, vb)) in sets.iter().enumerate() {
+            let phi_a = m_orthonormal(va, &self.full.m.m_aa);
+            let phi_b = m_orthonormal(vb, &self.full.m.m_bb);
+            let sys = self.full.reduce(&phi_a, &phi_b);
+            self.halves[h] = (phi_b.clone(), sys.solver()?);
+            union_a.extend(
+                (0..phi_a.ncols()).map(|c| phi_a.col(c).iter().copied().collect::<Vec<f64>>()),
+            );
+            union_b.extend(
+                (0..phi_b.ncols()).map(|c| phi_b.col(c).iter().copied().collect::<Vec<f64>>()),
+            );
+        }
+        // The union of the halves (one system, for the k-integral check and `reduced_system`).
+        let phi_a = m_orthonormal(&union_a, &self.full.m.m_aa);
+        let phi_b = m_orthonormal(&union_b, &self.full.m.m_bb);
         self.reduced = self.full.reduce(&phi_a, &phi_b);
         self.solver = self.reduced.solver()?;
         self.phi_b = phi_b;
         Ok(())
     }
 
-    /// The free waves at `freq_hz` in the reduced basis, Im k < 0 (section_fe.md §3.3–3.4).
+    /// The free waves at `freq_hz` in the reduced basis, Im k < 0 (section_fe.md §3.3–3.4): the
+    /// symmetric half's, then the antisymmetric half's (each shape in its half's coordinates).
     pub fn waves(&self, freq_hz: f64) -> Result<Vec<Wave>> {
+        let [s, a] = self.half_waves(freq_hz)?;
+        Ok(s.into_iter().chain(a).collect())
+    }
+
+    /// The waves of each mirror half (symmetric, antisymmetric) (section_fe.md §3.4).
+    fn half_waves(&self, freq_hz: f64) -> Result<[Vec<Wave>; 2]> {
         positive("freq_hz", freq_hz)?;
-        self.solver
-            .waves(freq_hz, self.material.loss_factor, self.foundation.as_ref())
+        let eta = self.material.loss_factor;
+        let f = self.foundation.as_ref();
+        Ok([
+            self.halves[0].1.waves(freq_hz, eta, f)?,
+            self.halves[1].1.waves(freq_hz, eta, f)?,
+        ])
+    }
+
+    /// H = H_sym + H_anti for load/observation vectors on the full b DOFs (`None`: at R).
+    fn split_receptance(
+        &self,
+        freq_hz: f64,
+        loads: Option<&Mat<f64>>,
+        a_x_m: f64,
+    ) -> Result<[[C64; 3]; 3]> {
+        let waves = self.half_waves(freq_hz)?;
+        let mut h = [[C64::new(0.0, 0.0); 3]; 3];
+        for ((phi_b, solver), w) in self.halves.iter().zip(&waves) {
+            let part = match loads {
+                None => solver.receptance(w, a_x_m)?,
+                Some(l) => {
+                    let mut s = solver.clone();
+                    s.set_loads(phi_b.transpose() * l);
+                    s.receptance(w, a_x_m)?
+                }
+            };
+            for i in 0..3 {
+                for j in 0..3 {
+                    h[i][j] += part[i][j];
+                }
+            }
+        }
+        Ok(h)
     }
 
     /// The railhead receptance with the patch at R (y = 0) (section_fe.md §4.1).
     pub fn receptance(&self, freq_hz: f64) -> Result<RailheadReceptance> {
-        let waves = self.waves(freq_hz)?;
-        let h = self
-            .solver
-            .receptance(&waves, self.options.patch_half_length_m)?;
+        let h = self.split_receptance(freq_hz, None, self.options.patch_half_length_m)?;
         Ok(RailheadReceptance {
             freq_hz,
             y_c_m: 0.0,
@@ -488,8 +626,7 @@ impl RailWfe {
         a_x_m: f64,
     ) -> Result<RailheadReceptance> {
         non_negative("a_x_m", a_x_m)?;
-        let waves = self.waves(freq_hz)?;
-        let h = self.solver.receptance(&waves, a_x_m)?;
+        let h = self.split_receptance(freq_hz, None, a_x_m)?;
         Ok(RailheadReceptance {
             freq_hz,
             y_c_m: 0.0,
@@ -509,11 +646,8 @@ impl RailWfe {
                 allowed: format!("|y_c| <= {limit} m (patch on the flat top of the head)"),
             });
         }
-        let waves = self.waves(freq_hz)?;
-        let loads = self.phi_b.transpose() * self.load_vectors(y_c_m);
-        let mut s = self.solver.clone();
-        s.set_loads(loads);
-        let h = s.receptance(&waves, self.options.patch_half_length_m)?;
+        let loads = self.load_vectors(y_c_m);
+        let h = self.split_receptance(freq_hz, Some(&loads), self.options.patch_half_length_m)?;
         Ok(RailheadReceptance { freq_hz, y_c_m, h })
     }
 
@@ -617,9 +751,31 @@ impl RailWfe {
     pub fn n_dof(&self) -> usize {
         3 * self.mesh.n_nodes()
     }
-    /// Size of the reduced basis (m_a + m_b).
+    /// Size of the reduced basis (m_a + m_b), the union of the two halves.
     pub fn reduced_size(&self) -> usize {
         self.solver.size()
+    }
+
+    /// Sizes of the symmetric and antisymmetric halves of the reduced basis (section_fe.md §3.4).
+    pub fn half_sizes(&self) -> [usize; 2] {
+        [self.halves[0].1.size(), self.halves[1].1.size()]
+    }
+
+    /// The receptance at R from the union basis in one eigenproblem (no mirror split), for the
+    /// check of the split (section_fe.md §3.4).
+    pub fn receptance_unsplit(&self, freq_hz: f64) -> Result<RailheadReceptance> {
+        positive("freq_hz", freq_hz)?;
+        let waves =
+            self.solver
+                .waves(freq_hz, self.material.loss_factor, self.foundation.as_ref())?;
+        let h = self
+            .solver
+            .receptance(&waves, self.options.patch_half_length_m)?;
+        Ok(RailheadReceptance {
+            freq_hz,
+            y_c_m: 0.0,
+            h,
+        })
     }
 
     /// A stable fingerprint of everything the results depend on (profile, material,
