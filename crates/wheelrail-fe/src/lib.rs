@@ -9,12 +9,14 @@
 //! - [`section`]: section properties from a mesh (area, second moments, St-Venant J, shear centre);
 //! - [`rail`]: the BS113A profile, WFE matrices, foundation, dispersion, railhead receptances;
 //! - [`wheel`]: the 920 mm wheel profile, axisymmetric modes n = 0…N, modal constants, receptance.
+//! - [`keyed`]: fingerprint-keyed plain data for the deck (rail receptance table, wheel modal data).
 //!
 //! This crate does not depend on the `wheelrail` core crate.
 #![deny(missing_docs)]
 
 pub mod element;
 pub mod error;
+pub mod keyed;
 pub mod linalg;
 pub mod mesh;
 pub mod rail;

@@ -342,4 +342,22 @@ fn fingerprint_identifies_the_inputs() {
     let c = wfe(None, 0.02, 0.02);
     assert_eq!(a.fingerprint(), b.fingerprint());
     assert_ne!(a.fingerprint(), c.fingerprint());
+    // The keyed API gives the same key from the inputs alone (no build), and the table carries it.
+    let key = wheelrail_fe::keyed::rail_fingerprint(
+        &RailProfile::bs113a(),
+        &Material {
+            loss_factor: 0.01,
+            ..Material::rail_steel()
+        },
+        None,
+        &RailWfeOptions {
+            h_m: 0.02,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(key, a.fingerprint());
+    let t = a.receptance_table(&[100.0, 1000.0]).unwrap();
+    assert_eq!(t.fingerprint, key);
+    assert_eq!(t.h[1], a.receptance(1000.0).unwrap().h);
 }

@@ -213,3 +213,27 @@ fn coach_wheel_receptance_is_passive_and_symmetric() {
         assert!(m2 >= -1e-9 * a(0, 0) * a(1, 1), "at {f} Hz");
     }
 }
+
+#[test]
+fn keyed_modal_data_reproduces_the_receptance() {
+    // The plain modal data (section_fe.md §5.3) evaluate to the same receptance, bit for bit
+    // (one formula), under the fingerprint computable from the inputs alone.
+    let w = coach(3, 6000.0, true, 1e-3);
+    let d = w.modal_data();
+    let key = wheelrail_fe::keyed::wheel_fingerprint(
+        &WheelProfile::coach_920(),
+        &steel(),
+        &WheelOptions {
+            n_max: 3,
+            f_max_hz: 6000.0,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(d.fingerprint, key);
+    assert_eq!(key, w.fingerprint());
+    assert_ne!(key, coach(3, 6000.0, false, 1e-3).fingerprint());
+    for f in [100.0, 1000.0] {
+        assert_eq!(d.receptance(f).unwrap().h, w.receptance(f).unwrap().h);
+    }
+}

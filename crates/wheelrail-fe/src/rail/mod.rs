@@ -779,56 +779,90 @@ impl RailWfe {
     }
 
     /// A stable fingerprint of everything the results depend on (profile, material,
-    /// foundation, options, mesh), for an on-disk cache.
+    /// foundation, options, mesh, and [`crate::keyed::MODEL_VERSION`]), for an on-disk cache;
+    /// equal to [`crate::keyed::rail_fingerprint`] of the same inputs.
     pub fn fingerprint(&self) -> u64 {
-        let mut h = Fnv::new();
-        h.u64(self.profile.fingerprint());
-        h.u64(self.mesh.fingerprint());
-        let m = &self.material;
-        for v in [
-            m.youngs_modulus_pa,
-            m.poisson_ratio,
-            m.density_kg_m3,
-            m.loss_factor,
-        ] {
-            h.f64(v);
-        }
-        match &self.foundation {
-            None => h.u64(0),
-            Some(f) => {
-                h.u64(1);
-                for v in [
-                    f.pad_vertical_n_per_m2,
-                    f.pad_lateral_n_per_m2,
-                    f.pad_loss_factor,
-                    f.width_m,
-                ] {
+        rail_inputs_fingerprint(
+            &self.profile,
+            &self.material,
+            self.foundation.as_ref(),
+            &self.options,
+            self.mesh.fingerprint(),
+        )
+    }
+
+    /// The receptances at R on a frequency grid as plain data keyed by the fingerprint
+    /// (section_fe.md §4.1), for the deck's `rail.model = "wfe"` and its cache.
+    pub fn receptance_table(&self, freqs_hz: &[f64]) -> Result<crate::keyed::RailReceptanceTable> {
+        let h = self
+            .receptances(freqs_hz)?
+            .into_iter()
+            .map(|r| r.h)
+            .collect();
+        Ok(crate::keyed::RailReceptanceTable {
+            fingerprint: self.fingerprint(),
+            freqs_hz: freqs_hz.to_vec(),
+            h,
+        })
+    }
+}
+
+/// The fingerprint of the rail inputs (section_fe.md §3–4) with the mesh's own fingerprint.
+pub(crate) fn rail_inputs_fingerprint(
+    profile: &RailProfile,
+    material: &Material,
+    foundation: Option<&Foundation>,
+    options: &RailWfeOptions,
+    mesh_fingerprint: u64,
+) -> u64 {
+    let mut h = Fnv::new();
+    h.u64(crate::keyed::MODEL_VERSION);
+    h.u64(profile.fingerprint());
+    h.u64(mesh_fingerprint);
+    let m = material;
+    for v in [
+        m.youngs_modulus_pa,
+        m.poisson_ratio,
+        m.density_kg_m3,
+        m.loss_factor,
+    ] {
+        h.f64(v);
+    }
+    match foundation {
+        None => h.u64(0),
+        Some(f) => {
+            h.u64(1);
+            for v in [
+                f.pad_vertical_n_per_m2,
+                f.pad_lateral_n_per_m2,
+                f.pad_loss_factor,
+                f.width_m,
+            ] {
+                h.f64(v);
+            }
+            if let SleeperLayer::OnBallast {
+                mass_kg_per_m,
+                ballast_n_per_m2,
+                ballast_loss_factor,
+            } = f.sleeper
+            {
+                for v in [mass_kg_per_m, ballast_n_per_m2, ballast_loss_factor] {
                     h.f64(v);
-                }
-                if let SleeperLayer::OnBallast {
-                    mass_kg_per_m,
-                    ballast_n_per_m2,
-                    ballast_loss_factor,
-                } = f.sleeper
-                {
-                    for v in [mass_kg_per_m, ballast_n_per_m2, ballast_loss_factor] {
-                        h.f64(v);
-                    }
                 }
             }
         }
-        let o = &self.options;
-        for v in [
-            o.h_m,
-            o.f_max_hz,
-            o.basis_k_max_per_m,
-            o.patch_half_width_m,
-            o.patch_half_length_m,
-        ] {
-            h.f64(v);
-        }
-        h.u64(o.basis_n_k as u64);
-        h.u64(o.basis_krylov_blocks as u64);
-        h.0
     }
+    let o = options;
+    for v in [
+        o.h_m,
+        o.f_max_hz,
+        o.basis_k_max_per_m,
+        o.patch_half_width_m,
+        o.patch_half_length_m,
+    ] {
+        h.f64(v);
+    }
+    h.u64(o.basis_n_k as u64);
+    h.u64(o.basis_krylov_blocks as u64);
+    h.0
 }

@@ -364,57 +364,109 @@ impl WheelFe {
     /// Receptance in the contact frame by the modal sum plus the static residual (section_fe.md
     /// §5.3).
     pub fn receptance(&self, freq_hz: f64) -> Result<WheelReceptance> {
-        positive("freq_hz", freq_hz)?;
-        let w2 = (2.0 * std::f64::consts::PI * freq_hz).powi(2);
-        let c = C64::new(1.0, self.options.loss_factor);
-        let mut h = [[C64::new(0.0, 0.0); 3]; 3];
-        for m in &self.modes {
-            let wn2 = (2.0 * std::f64::consts::PI * m.freq_hz).powi(2);
-            let d = c * wn2 - w2;
-            for i in 0..3 {
-                for j in 0..3 {
-                    h[i][j] += m.contact[i] * m.contact[j] / d;
-                }
-            }
-        }
-        // Quasi-static residual of the modes above f_max, hysteretic like the modes (§5.3).
-        for r in &self.residual {
-            for i in 0..3 {
-                for j in 0..3 {
-                    h[i][j] += r[i][j] / c;
-                }
-            }
-        }
-        Ok(WheelReceptance { freq_hz, h })
+        modal_receptance(
+            self.modes.iter().map(|m| (m.freq_hz, &m.contact)),
+            &self.residual,
+            self.options.loss_factor,
+            freq_hz,
+        )
     }
 
-    /// A stable fingerprint of the inputs (profile, material, options, mesh), for caches.
+    /// A stable fingerprint of the inputs (profile, material, options, mesh and
+    /// [`crate::keyed::MODEL_VERSION`]), for caches; equal to [`crate::keyed::wheel_fingerprint`].
     pub fn fingerprint(&self) -> u64 {
-        let mut h = Fnv::new();
-        h.u64(self.profile.fingerprint());
-        h.u64(self.mesh.fingerprint());
-        let m = &self.material;
-        for v in [
-            m.youngs_modulus_pa,
-            m.poisson_ratio,
-            m.density_kg_m3,
-            m.loss_factor,
-        ] {
-            h.f64(v);
-        }
-        let o = &self.options;
-        for v in [
-            o.h_m,
-            o.f_max_hz,
-            o.loss_factor,
-            o.patch_half_width_m,
-            o.patch_half_length_m,
-        ] {
-            h.f64(v);
-        }
-        h.u64(o.static_residual as u64);
-        h.u64(o.n_max as u64);
-        h.u64(matches!(o.hub, HubCondition::Free) as u64);
-        h.0
+        wheel_inputs_fingerprint(
+            &self.profile,
+            &self.material,
+            &self.options,
+            self.mesh.fingerprint(),
+        )
     }
+
+    /// The modal data at the contact as plain data keyed by the fingerprint (section_fe.md
+    /// §5.2–5.3), for the deck's `wheel.modes = "fe"` and its cache.
+    pub fn modal_data(&self) -> crate::keyed::WheelModalData {
+        crate::keyed::WheelModalData {
+            fingerprint: self.fingerprint(),
+            loss_factor: self.options.loss_factor,
+            modes: self
+                .modes
+                .iter()
+                .map(|m| crate::keyed::ContactMode {
+                    n: m.n,
+                    freq_hz: m.freq_hz,
+                    family: m.family,
+                    nodal_circles: m.nodal_circles,
+                    contact: m.contact,
+                })
+                .collect(),
+            residual: self.residual.clone(),
+        }
+    }
+}
+
+/// The fingerprint of the wheel inputs (section_fe.md §5) with the mesh's own fingerprint.
+pub(crate) fn wheel_inputs_fingerprint(
+    profile: &WheelProfile,
+    material: &Material,
+    options: &WheelOptions,
+    mesh_fingerprint: u64,
+) -> u64 {
+    let mut h = Fnv::new();
+    h.u64(crate::keyed::MODEL_VERSION);
+    h.u64(profile.fingerprint());
+    h.u64(mesh_fingerprint);
+    let m = material;
+    for v in [
+        m.youngs_modulus_pa,
+        m.poisson_ratio,
+        m.density_kg_m3,
+        m.loss_factor,
+    ] {
+        h.f64(v);
+    }
+    let o = options;
+    for v in [
+        o.h_m,
+        o.f_max_hz,
+        o.loss_factor,
+        o.patch_half_width_m,
+        o.patch_half_length_m,
+    ] {
+        h.f64(v);
+    }
+    h.u64(o.n_max as u64);
+    h.u64(matches!(o.hub, HubCondition::Free) as u64);
+    h.u64(o.static_residual as u64);
+    h.0
+}
+
+/// The wheel receptance in the contact frame (section_fe.md §5.3): the modal sum of
+/// (f_n, ψ) plus the static residual, hysteretic loss factor η_w. The one place of the formula.
+pub(crate) fn modal_receptance<'a>(
+    modes: impl Iterator<Item = (f64, &'a [f64; 3])>,
+    residual: &[[[f64; 3]; 3]],
+    loss_factor: f64,
+    freq_hz: f64,
+) -> Result<WheelReceptance> {
+    positive("freq_hz", freq_hz)?;
+    let w2 = (2.0 * std::f64::consts::PI * freq_hz).powi(2);
+    let c = C64::new(1.0, loss_factor);
+    let mut h = [[C64::new(0.0, 0.0); 3]; 3];
+    for (f, psi) in modes {
+        let d = c * (2.0 * std::f64::consts::PI * f).powi(2) - w2;
+        for i in 0..3 {
+            for j in 0..3 {
+                h[i][j] += psi[i] * psi[j] / d;
+            }
+        }
+    }
+    for r in residual {
+        for i in 0..3 {
+            for j in 0..3 {
+                h[i][j] += r[i][j] / c;
+            }
+        }
+    }
+    Ok(WheelReceptance { freq_hz, h })
 }
