@@ -10,12 +10,14 @@
 //! - [`rail`]: the BS113A profile, WFE matrices, foundation, dispersion, railhead receptances;
 //! - [`wheel`]: the 920 mm wheel profile, axisymmetric modes n = 0…N, modal constants, receptance.
 //! - [`keyed`]: fingerprint-keyed plain data for the deck (rail receptance table, wheel modal data).
+//! - [`figures`]: plain data for the figures (dispersion, section and wheel mode shapes, receptance).
 //!
 //! This crate does not depend on the `wheelrail` core crate.
 #![deny(missing_docs)]
 
 pub mod element;
 pub mod error;
+pub mod figures;
 pub mod keyed;
 pub mod linalg;
 pub mod mesh;

@@ -361,3 +361,23 @@ fn fingerprint_identifies_the_inputs() {
     assert_eq!(t.fingerprint, key);
     assert_eq!(t.h[1], a.receptance(1000.0).unwrap().h);
 }
+
+#[test]
+fn figure_data_of_the_web_bending_cut_on() {
+    // The plain figure data: the section shapes between 1500 and 5000 Hz are the web-bending
+    // cut-on (1750.4 Hz at 13 mm, §7) and the next one (4581.6 Hz), unit modal mass; the
+    // dispersion points carry sorted wavenumbers with Im k ≤ 0.
+    let w = default_wfe();
+    let shapes = wheelrail_fe::figures::rail_cut_on_shapes(w, 1500.0, 5000.0).unwrap();
+    let f: Vec<f64> = shapes.iter().map(|s| s.freq_hz).collect();
+    assert_eq!(f.len(), 2, "{f:?}");
+    assert!(
+        (f[0] - 1750.42).abs() < 0.05 && (f[1] - 4581.57).abs() < 0.1,
+        "{f:?}"
+    );
+    let mesh = wheelrail_fe::figures::rail_mesh(w);
+    assert_eq!(shapes[0].displacement.len(), mesh.nodes.len());
+    let d = wheelrail_fe::figures::rail_dispersion(w, &[500.0]).unwrap();
+    assert!(d[0].k_per_m.iter().all(|k| k.im <= 0.0));
+    assert!(d[0].k_per_m.windows(2).all(|p| p[0].norm() <= p[1].norm()));
+}
