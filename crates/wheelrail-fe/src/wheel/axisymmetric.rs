@@ -98,6 +98,9 @@ pub fn harmonic_modes(
     Ok((f, s))
 }
 
+/// Frequencies (Hz), unit-modal-mass shapes and, if asked, the residual static flexibility.
+pub type HarmonicModes = (Vec<f64>, Mat<f64>, Option<Mat<f64>>);
+
 /// [`harmonic_modes`], and for load/observation vectors `loads` (columns on all 3 × n_nodes
 /// DOFs) the residual static flexibility of the modes above `f_max_hz` (section_fe.md §5.3):
 /// R = Pᵀ K_n⁻¹ P − Σ_{f_m ≤ f_max} (Pᵀψ_m)(Pᵀψ_m)ᵀ / ω_m² on the free DOFs (K_n must then be
@@ -109,7 +112,7 @@ pub fn harmonic_modes_and_residual(
     fixed: &[usize],
     f_max_hz: f64,
     loads: Option<&Mat<f64>>,
-) -> Result<(Vec<f64>, Mat<f64>, Option<Mat<f64>>)> {
+) -> Result<HarmonicModes> {
     if let Some(p) = mesh.nodes.iter().find(|p| p[0] < 0.0) {
         return Err(FeError::InvalidParameter {
             name: "wheel mesh radius",
