@@ -124,6 +124,18 @@ pub fn complex_eig(a: &Mat<C64>, what: &'static str) -> Result<(Vec<C64>, Mat<C6
     Ok((vals, evd.U().to_owned()))
 }
 
+/// Eigenvalues only of a general complex matrix (no eigenvectors: the cheaper route for the
+/// dispersion curves).
+pub fn complex_eigvals(a: &Mat<C64>, what: &'static str) -> Result<Vec<C64>> {
+    if a.nrows() == 0 {
+        return Ok(Vec::new());
+    }
+    a.eigenvalues().map_err(|e| FeError::SolverFailed {
+        what,
+        detail: format!("{e:?}"),
+    })
+}
+
 /// Solve the complex system A X = B (partial-pivoting LU); B is overwritten by X.
 pub fn complex_solve(a: &Mat<C64>, b: &mut Mat<C64>) {
     let lu = a.partial_piv_lu();

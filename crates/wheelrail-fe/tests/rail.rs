@@ -380,4 +380,15 @@ fn figure_data_of_the_web_bending_cut_on() {
     let d = wheelrail_fe::figures::rail_dispersion(w, &[500.0]).unwrap();
     assert!(d[0].k_per_m.iter().all(|k| k.im <= 0.0));
     assert!(d[0].k_per_m.windows(2).all(|p| p[0].norm() <= p[1].norm()));
+    // The dispersion takes eigenvalues only: the same wavenumbers as the waves (1e-8 relative
+    // for the 20 smallest, which carry the response).
+    for f in [500.0, 1750.0] {
+        let d = w.dispersion(&[f]).unwrap().remove(0);
+        let mut k: Vec<C64> = w.waves(f).unwrap().into_iter().map(|x| x.k).collect();
+        k.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        assert_eq!(d.len(), k.len());
+        for (a, b) in d.iter().zip(&k).take(20) {
+            assert!((a - b).norm() < 1e-8 * b.norm(), "{f} Hz: {a} vs {b}");
+        }
+    }
 }

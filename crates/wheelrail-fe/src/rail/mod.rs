@@ -662,7 +662,10 @@ impl RailWfe {
         freqs_hz
             .par_iter()
             .map(|&f| {
-                let mut ks: Vec<C64> = self.waves(f)?.into_iter().map(|w| w.k).collect();
+                positive("freq_hz", f)?;
+                let (eta, fd) = (self.material.loss_factor, self.foundation.as_ref());
+                let mut ks = self.halves[0].1.wavenumbers(f, eta, fd)?;
+                ks.extend(self.halves[1].1.wavenumbers(f, eta, fd)?);
                 ks.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
                 Ok(ks)
             })

@@ -7,7 +7,7 @@ use num_complex::Complex64 as C64;
 use super::assembly::WaveguideMatrices;
 use super::foundation::Foundation;
 use crate::error::{FeError, Result};
-use crate::linalg::{complex_eig, complex_solve, spd_solve, sym_gen_eig};
+use crate::linalg::{complex_eig, complex_eigvals, complex_solve, spd_solve, sym_gen_eig};
 
 /// Relative |Im k| / Re k below which an undamped wave is taken as propagating and outgoing
 /// (the rule of `track.md` §2.2).
@@ -294,24 +294,10 @@ impl WaveSolver {
     /// The free waves at `freq_hz` (section_fe.md §3.3): the λ = k² eigenproblem, k = decaying
     /// root, and the residue denominators u_nᵀ Z′(k_n) u_n (§3.5). `eta` is the rail loss factor.
     pub fn waves(&self, freq_hz: f64, eta: f64, f: Option<&Foundation>) -> Result<Vec<Wave>> {
-        let omega = 2.0 * std::f64::consts::PI * freq_hz;
         let (na, nb) = (self.n_a, self.n_b);
         let n = na + nb;
         let c = C64::new(1.0, eta);
-        let s_m = C64::new(omega * omega, 0.0) / c;
-        let (ay, az, beta) = match f {
-            Some(f) => f.coefficients(omega)?,
-            None => (C64::new(0.0, 0.0), C64::new(0.0, 0.0), C64::new(0.0, 0.0)),
-        };
-        let (ay, az, beta) = (ay / c, az / c, beta / c);
-        let e = Mat::<C64>::from_fn(n, n, |i, j| {
-            let mut v = self.p0[(i, j)] + s_m * self.pm[(i, j)];
-            if i >= na && j >= na {
-                let (p, r) = (i - na, j - na);
-                v -= ay * self.py[(p, r)] + az * self.pz[(p, r)] - beta * self.gq[p] * self.q[r];
-            }
-            v
-        });
+        let e = self.lambda_matrix(freq_hz, eta, f)?;
         let (lams, vecs) = complex_eig(&e, "waveguide eigenproblem (linear in k^2)")?;
         let mut out = Vec::with_capacity(n);
         for (col, &lam) in lams.iter().enumerate() {
@@ -353,6 +339,47 @@ impl WaveSolver {
             });
         }
         Ok(out)
+    }
+
+    /// The λ = k² matrix E(ω) of the standard eigenproblem E w = λ w (section_fe.md §3.3).
+    fn lambda_matrix(&self, freq_hz: f64, eta: f64, f: Option<&Foundation>) -> Result<Mat<C64>> {
+        let omega = 2.0 * std::f64::consts::PI * freq_hz;
+        let (na, nb) = (self.n_a, self.n_b);
+        let n = na + nb;
+        let c = C64::new(1.0, eta);
+        let s_m = C64::new(omega * omega, 0.0) / c;
+        let (ay, az, beta) = match f {
+            Some(f) => f.coefficients(omega)?,
+            None => (C64::new(0.0, 0.0), C64::new(0.0, 0.0), C64::new(0.0, 0.0)),
+        };
+        let (ay, az, beta) = (ay / c, az / c, beta / c);
+        Ok(Mat::<C64>::from_fn(n, n, |i, j| {
+            let mut v = self.p0[(i, j)] + s_m * self.pm[(i, j)];
+            if i >= na && j >= na {
+                let (p, r) = (i - na, j - na);
+                v -= ay * self.py[(p, r)] + az * self.pz[(p, r)] - beta * self.gq[p] * self.q[r];
+            }
+            v
+        }))
+    }
+
+    /// The wavenumbers only at `freq_hz` (Im k < 0, section_fe.md §3.3): the eigenvalues of the
+    /// λ-problem without eigenvectors, for the dispersion curves.
+    pub fn wavenumbers(&self, freq_hz: f64, eta: f64, f: Option<&Foundation>) -> Result<Vec<C64>> {
+        let e = self.lambda_matrix(freq_hz, eta, f)?;
+        let lams = complex_eigvals(&e, "waveguide eigenproblem (linear in k^2)")?;
+        lams.into_iter()
+            .map(|lam| {
+                if lam.re.is_finite() && lam.im.is_finite() {
+                    Ok(decaying_root(lam))
+                } else {
+                    Err(FeError::SolverFailed {
+                        what: "waveguide eigenproblem",
+                        detail: format!("non-finite eigenvalue {lam} at {freq_hz} Hz"),
+                    })
+                }
+            })
+            .collect()
     }
 
     /// The 3 × 3 railhead receptance by wave superposition (section_fe.md §3.5, §4.2):
