@@ -311,10 +311,84 @@ fn patch_length_moves_only_the_real_part_of_h33() {
 }
 
 #[test]
+fn mirror_split_equals_the_union_basis() {
+    // The symmetric/antisymmetric halves (two λ-eigenproblems of about m/2, section_fe.md §3.4)
+    // against one eigenproblem in the union of their bases: the same receptances to 1e-4
+    // (measured 2.5e-5 at 100 Hz: the conditioning of the two complex eigenproblems; the halves
+    // are exactly M-orthogonal by the parity projection).
+    let w = default_wfe();
+    let [s, a] = w.half_sizes();
+    assert!(s > 0 && a > 0 && s + a >= w.reduced_size(), "{s} + {a}");
+    for f in [100.0, 1000.0, 1750.0] {
+        let (r, u) = (w.receptance(f).unwrap(), w.receptance_unsplit(f).unwrap());
+        for (i, j) in [(0, 0), (1, 1), (2, 2), (0, 2)] {
+            assert!(
+                rel(r.h[i][j], u.h[i][j]) < 1e-4,
+                "{f} Hz H{i}{j}: {} vs {}",
+                r.h[i][j],
+                u.h[i][j]
+            );
+        }
+        // Exact decoupling at R: the symmetric half sees no T or M, the other no N.
+        let scale = (r.h[0][0].norm() * r.h[1][1].norm()).sqrt();
+        assert!(r.h[0][1].norm() < 1e-12 * scale, "H23 at {f} Hz");
+    }
+}
+
+#[test]
 fn fingerprint_identifies_the_inputs() {
     let a = wfe(None, 0.01, 0.02);
     let b = wfe(None, 0.01, 0.02);
     let c = wfe(None, 0.02, 0.02);
     assert_eq!(a.fingerprint(), b.fingerprint());
     assert_ne!(a.fingerprint(), c.fingerprint());
+    // The keyed API gives the same key from the inputs alone (no build), and the table carries it.
+    let key = wheelrail_fe::keyed::rail_fingerprint(
+        &RailProfile::bs113a(),
+        &Material {
+            loss_factor: 0.01,
+            ..Material::rail_steel()
+        },
+        None,
+        &RailWfeOptions {
+            h_m: 0.02,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(key, a.fingerprint());
+    let t = a.receptance_table(&[100.0, 1000.0]).unwrap();
+    assert_eq!(t.fingerprint, key);
+    assert_eq!(t.h[1], a.receptance(1000.0).unwrap().h);
+}
+
+#[test]
+fn figure_data_of_the_web_bending_cut_on() {
+    // The plain figure data: the section shapes between 1500 and 5000 Hz are the web-bending
+    // cut-on (1750.4 Hz at 13 mm, §7) and the next one (4581.6 Hz), unit modal mass; the
+    // dispersion points carry sorted wavenumbers with Im k ≤ 0.
+    let w = default_wfe();
+    let shapes = wheelrail_fe::figures::rail_cut_on_shapes(w, 1500.0, 5000.0).unwrap();
+    let f: Vec<f64> = shapes.iter().map(|s| s.freq_hz).collect();
+    assert_eq!(f.len(), 2, "{f:?}");
+    assert!(
+        (f[0] - 1750.42).abs() < 0.05 && (f[1] - 4581.57).abs() < 0.1,
+        "{f:?}"
+    );
+    let mesh = wheelrail_fe::figures::rail_mesh(w);
+    assert_eq!(shapes[0].displacement.len(), mesh.nodes.len());
+    let d = wheelrail_fe::figures::rail_dispersion(w, &[500.0]).unwrap();
+    assert!(d[0].k_per_m.iter().all(|k| k.im <= 0.0));
+    assert!(d[0].k_per_m.windows(2).all(|p| p[0].norm() <= p[1].norm()));
+    // The dispersion takes eigenvalues only: the same wavenumbers as the waves (1e-8 relative
+    // for the 20 smallest, which carry the response).
+    for f in [500.0, 1750.0] {
+        let d = w.dispersion(&[f]).unwrap().remove(0);
+        let mut k: Vec<C64> = w.waves(f).unwrap().into_iter().map(|x| x.k).collect();
+        k.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        assert_eq!(d.len(), k.len());
+        for (a, b) in d.iter().zip(&k).take(20) {
+            assert!((a - b).norm() < 1e-8 * b.norm(), "{f} Hz: {a} vs {b}");
+        }
+    }
 }
