@@ -265,7 +265,7 @@ pub(crate) fn simulate<'py>(
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     use wheelrail_io::outputs::simulate as sim;
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     let model = model.to_string();
     run_json(py, move || {
         let d = input.load()?;
@@ -291,7 +291,7 @@ pub(crate) fn corrugate<'py>(
     preset: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     let model = model.to_string();
     run_json(py, move || {
         let d = input.load()?;
