@@ -95,6 +95,9 @@ impl Error {
     pub fn exit_code(&self) -> u8 {
         match self {
             Error::Deck(_) | Error::Usage(_) => 2,
+            // a parameter outside the range the core computes (e.g. a frequency above the
+            // discrete layout's limit): bad input, as the deck's own range errors
+            Error::Compute(wheelrail::Error::InvalidParameter { .. }) => 2,
             Error::Compute(_)
             | Error::File { .. }
             | Error::Stdout(_)

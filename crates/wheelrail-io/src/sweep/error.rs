@@ -127,6 +127,19 @@ impl SweepError {
             | SweepError::NotASweep { .. }
             | SweepError::Manifest { .. }
             | SweepError::ManifestEdited { .. } => 2,
+            // a case refused by the core as outside its range (e.g. a frequency above the
+            // discrete layout's limit) is bad input, as it is for a single run
+            SweepError::Solve { source, .. } => {
+                if let Some(e) = source.downcast_ref::<crate::Error>() {
+                    e.exit_code()
+                } else if let Some(wheelrail::Error::InvalidParameter { .. }) =
+                    source.downcast_ref::<wheelrail::Error>()
+                {
+                    2
+                } else {
+                    1
+                }
+            }
             _ => 1,
         }
     }

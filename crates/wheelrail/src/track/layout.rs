@@ -10,6 +10,24 @@ use crate::track::discrete::{DiscreteSupport, DiscreteTrack, PinnedPinned};
 use crate::track::moving::MovingLoadTrack;
 use crate::track::receptance::{RailReceptance, Track};
 
+/// The highest frequency of the discrete layout (Hz): far above the validity of the rail
+/// models it periodises; above it the Floquet roots fail their residual test
+/// (`docs/model/discrete_support.md` §9.5).
+pub const DISCRETE_MAX_FREQUENCY_HZ: f64 = 1e5;
+
+/// Refuse a frequency above [`DISCRETE_MAX_FREQUENCY_HZ`] (bad input, naming the limit;
+/// `discrete_support.md` §9.5).
+fn check_discrete_frequency(freq_hz: f64) -> Result<()> {
+    if freq_hz <= DISCRETE_MAX_FREQUENCY_HZ {
+        return Ok(());
+    }
+    Err(Error::InvalidParameter {
+        name: "frequency with support.layout = \"discrete\"",
+        value: freq_hz,
+        allowed: "<= 1e5 Hz (far above the rail models' validity; docs/model/discrete_support.md §9.5)".into(),
+    })
+}
+
 /// The rail of a deck (`support.layout`, `support.spacing_m`, `support.position_m`,
 /// `support.moving_load`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,7 +98,10 @@ impl RailTrack {
     pub fn at(&self, freq_hz: f64) -> Result<RailReceptance> {
         match self {
             RailTrack::Continuous(t) => t.at(freq_hz),
-            RailTrack::Discrete { track, position_m } => track.at(freq_hz, *position_m),
+            RailTrack::Discrete { track, position_m } => {
+                check_discrete_frequency(freq_hz)?;
+                track.at(freq_hz, *position_m)
+            }
             RailTrack::Moving(t) => t.at(freq_hz),
         }
     }
@@ -93,7 +114,12 @@ impl RailTrack {
     pub fn sweep(&self, freqs_hz: &[f64]) -> Result<Vec<RailReceptance>> {
         match self {
             RailTrack::Continuous(t) => t.sweep(freqs_hz),
-            RailTrack::Discrete { track, position_m } => track.sweep(freqs_hz, *position_m),
+            RailTrack::Discrete { track, position_m } => {
+                freqs_hz
+                    .iter()
+                    .try_for_each(|&f| check_discrete_frequency(f))?;
+                track.sweep(freqs_hz, *position_m)
+            }
             RailTrack::Moving(t) => freqs_hz.iter().map(|&f| t.at(f)).collect(),
         }
     }
@@ -110,7 +136,12 @@ impl RailTrack {
         positions_m: &[f64],
     ) -> Result<Vec<Vec<RailReceptance>>> {
         match self {
-            RailTrack::Discrete { track, .. } => track.sweep_positions_par(freqs_hz, positions_m),
+            RailTrack::Discrete { track, .. } => {
+                freqs_hz
+                    .iter()
+                    .try_for_each(|&f| check_discrete_frequency(f))?;
+                track.sweep_positions_par(freqs_hz, positions_m)
+            }
             _ => Err(Error::InvalidParameter {
                 name: "support.layout",
                 value: f64::NAN,

@@ -256,7 +256,7 @@ fn model_of(req: &Request, default: &str) -> Result<ContactModel, Failure> {
         usage(format!(
             "unknown model `{}`; allowed: {}",
             name.chars().take(40).collect::<String>(),
-            ContactModel::ALL.map(|m| m.name()).join(", ")
+            ContactModel::NAMED.map(|m| m.name()).join(", ")
         ))
     })
 }
@@ -266,14 +266,14 @@ fn freqs_of(req: &Request, grid: wheelrail::params::FrequencyGrid) -> Result<Vec
         freq: req.freq.clone(),
         freq_linear: req.freq_linear,
     }
-    .grid(grid)?;
-    if g.points > MAX_FREQ_POINTS {
+    .frequencies(grid)?;
+    if g.len() > MAX_FREQ_POINTS {
         return Err(usage(format!(
             "--freq: {} points; the server computes at most {MAX_FREQ_POINTS} (use the command line for more)",
-            g.points
+            g.len()
         )));
     }
-    Ok(g.frequencies_hz())
+    Ok(g)
 }
 
 /// The conformities of a growth map: `START:STOP:N`, linear, each a valid K.
@@ -324,9 +324,8 @@ fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, F
         "receptance" => {
             let m = deck.validate().map_err(CliError::from)?;
             let freqs = freqs_of(req, m.frequency)?;
-            let track = wheelrail::track::receptance::Track::new(&m).map_err(CliError::from)?;
-            let rs = track.sweep(&freqs).map_err(CliError::from)?;
-            out::receptance::receptance_json_of(&track, &freqs, &rs)
+            // the CLI's JSON (the deck's layout, pinned_pinned_hz): one function for both
+            out::receptance_json(&m, &freqs).map_err(CliError::from)?
         }
         "creep" => {
             let which = model_of(req, "high-spin")?;
@@ -351,9 +350,8 @@ fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, F
             let max = req
                 .max_freq_hz
                 .unwrap_or(wheelrail::stability::DEFAULT_RANGE_HZ.1);
-            if !(max.is_finite() && max > 10.0) {
-                return Err(usage(format!("--max-freq-hz {max} must be > 10 Hz")));
-            }
+            // the CLI's check and message (`stability --max-freq-hz`)
+            wheelrail_io::deck::check_max_freq_hz(max).map_err(usage)?;
             let models: Vec<ContactModel> = match &req.models {
                 // as the command line without --model: all three
                 None => ContactModel::ALL.to_vec(),
@@ -363,7 +361,7 @@ fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, F
                     .map(|n| {
                         ContactModel::from_name(n).ok_or_else(|| {
                             usage(format!(
-                                "unknown model `{}`; allowed: low-spin, high-spin, two-point",
+                                "unknown model `{}`; allowed: low-spin, high-spin, two-point, exact",
                                 n.chars().take(40).collect::<String>()
                             ))
                         })
