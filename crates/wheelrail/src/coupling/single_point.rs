@@ -628,10 +628,7 @@ impl SinglePoint {
     /// The wheel's contributions at Laplace variable s (`wheel.md` §5.1), each a 3 × 3 block
     /// on (v2, v3, β): the rail loads (T′, N′, M′), the creepages (ξ′x, ξ′y, ξ′s), the
     /// contact-point row 3 and the normal-approach row 4 (one row each).
-    fn wheel_blocks(
-        &self,
-        s: Complex64,
-    ) -> ([[Complex64; 3]; 3], [[Complex64; 3]; 3], [f64; 3], [f64; 3]) {
+    fn wheel_blocks(&self, s: Complex64) -> WheelBlocks {
         let c = &self.point;
         let here = c.point;
         let tu = c.wheel_tangential_row(&here);
@@ -683,7 +680,7 @@ impl SinglePoint {
     /// The system matrix of the loop with a moving wheel, A(s) (11 × 11), for the rail
     /// receptance `h_r` at R and the wheel receptance `h_w` at C in the rail's axes
     /// (`wheel.md` §5.1): today's rows with the wheel's terms, and the wheel rows
-    /// [v] − H_W·[F2, F3, M4] = 0. Its 8 × 8 part without the wheel's rows and columns is
+    /// \[v\] − H_W·\[F2, F3, M4\] = 0. Its 8 × 8 part without the wheel's rows and columns is
     /// [`SinglePoint::system`] exactly.
     ///
     /// Errors: [`Error::InvalidParameter`] for the `track-literal` form (`coupling.form`),
@@ -834,3 +831,8 @@ impl SinglePoint {
             .fold(0.0, f64::max)
     }
 }
+
+/// The wheel's blocks of [`SinglePoint`]'s loop at one s (`wheel.md` §5.1): the rail loads
+/// and the creepages per unit wheel motion (3 × 3 each, on v2, v3, β), the contact-point
+/// row 3 and the normal-approach row 4.
+type WheelBlocks = ([[Complex64; 3]; 3], [[Complex64; 3]; 3], [f64; 3], [f64; 3]);
