@@ -683,8 +683,10 @@ pub fn parse_freq_grid(
 
 /// Frequencies given as an explicit list `F1,F2,...` (Hz; issue 11), as the command line's
 /// `--freq 100,500,1650` and the Python `freq_hz="100,500,1650"` take them: each a finite
-/// number > 0, in the order given. `None` if `spec` is not a list (it contains a `:` — the
-/// `START:STOP:N` grid of [`parse_freq_grid`]). The error names the argument and the form.
+/// number > 0 and ≤ [`MAX_FREQUENCY_HZ`] (the bound of every grid), in the order given (a
+/// sweep's list must moreover be strictly increasing: [`crate::sweep::FrequencyAxis::check`]).
+/// `None` if `spec` is not a list (it contains a `:` — the `START:STOP:N` grid of
+/// [`parse_freq_grid`]). The error names the argument, the offending entry and the form.
 pub fn parse_freq_list(spec: &str) -> Option<Result<Vec<f64>, String>> {
     if spec.contains(':') {
         return None;
@@ -698,11 +700,19 @@ pub fn parse_freq_list(spec: &str) -> Option<Result<Vec<f64>, String>> {
     let mut out = Vec::new();
     for t in spec.split(',') {
         let t = t.trim();
+        if t.is_empty() {
+            return Some(Err(bad(
+                "an empty entry (no frequency between two commas, or at an end)".into(),
+            )));
+        }
         let Ok(f) = t.parse::<f64>() else {
             return Some(Err(bad(format!("`{}` is not a number", clip(t)))));
         };
-        if !(f.is_finite() && f > 0.0) {
-            return Some(Err(bad(format!("{f} Hz is not a finite frequency > 0"))));
+        if !(f.is_finite() && f > 0.0 && f <= MAX_FREQUENCY_HZ) {
+            return Some(Err(bad(format!(
+                "{} Hz is not a finite frequency > 0 and ≤ {MAX_FREQUENCY_HZ:e} Hz",
+                clip(t)
+            ))));
         }
         out.push(f);
     }

@@ -79,7 +79,7 @@ impl Manifest {
             cases: plan.n_cases(),
             chunks: plan.n_chunks(),
             chunk_size: plan.chunk_size,
-            frequencies: plan.frequency.points,
+            frequencies: plan.frequency.len(),
             columns: plan.columns(),
             plan: plan.clone(),
             base_deck: base.to_json(),
@@ -153,7 +153,7 @@ impl Manifest {
             (
                 "frequencies",
                 self.frequencies.to_string(),
-                p.frequency.points.to_string(),
+                p.frequency.len().to_string(),
             ),
             (
                 "columns",
@@ -248,11 +248,10 @@ pub fn differences(a: &Manifest, b: &Manifest) -> String {
         }
     }
     if a.plan.frequency != b.plan.frequency {
-        let f = |x: &FrequencyAxis| format!("{}:{}:{}", x.start_hz, x.stop_hz, x.points);
         out.push(format!(
             "frequency axis ({}, not {})",
-            f(&a.plan.frequency),
-            f(&b.plan.frequency)
+            a.plan.frequency.describe(),
+            b.plan.frequency.describe()
         ));
     }
     if a.plan.chunk_size != b.plan.chunk_size {

@@ -7,6 +7,8 @@
 //! - [`Vary`]: one varied key and its values, parsed from `KEY=START:STOP:N` (linear),
 //!   `KEY=log:START:STOP:N` (log spacing) or `KEY=v1,v2,...` (explicit list; names for
 //!   choice keys). Every value is checked against the deck schema at parse time.
+//! - [`FrequencyAxis`]: a grid `START:STOP:N` or a strictly increasing list of
+//!   frequencies (`--freq 100,500,1650`, issue 11 §3).
 //! - [`SweepPlan`]: the base `--set` overrides, the varied keys, the frequency axis, the
 //!   model name and the chunk size. It is serialisable (serde, [`SweepPlan::to_json`])
 //!   and indexable: [`SweepPlan::case`] decodes case `i` without building the list, and
@@ -62,7 +64,9 @@
 //! `program`, `version` (of wheelrail-io), `fingerprint`, `model`, `varied_keys`,
 //! `cases`, `chunks`, `chunk_size`, `frequencies`, `columns`, `plan` (the whole
 //! [`SweepPlan`], varied values included) and `base_deck` (the resolved base deck as
-//! nested JSON, before the plan's `base_sets`) and `checksum`. The **fingerprint** is
+//! nested JSON, before the plan's `base_sets`) and `checksum`. The plan's `frequency` is
+//! a grid `{"start_hz", "stop_hz", "points", "spacing"}` (as written before lists existed,
+//! so the fingerprints of grid sweeps are unchanged) or a list `{"list_hz": [...]}`. The **fingerprint** is
 //! `fnv1a64:` + 16 hex digits of the 64-bit FNV-1a hash of the canonical JSON (object
 //! keys sorted, no white space) of `{"format", "plan", "base_deck"}`. The program
 //! version is recorded but not fingerprinted. The **checksum** is the same hash of the

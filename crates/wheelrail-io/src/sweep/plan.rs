@@ -134,9 +134,9 @@ impl SweepPlan {
         format!(
             "{} × {} = {}, in {} of {}",
             n(self.n_cases() as u128, "case", "cases"),
-            n(self.frequency.points as u128, "frequency", "frequencies"),
+            n(self.frequency.len() as u128, "frequency", "frequencies"),
             n(
-                (self.n_cases() as u128) * (self.frequency.points as u128),
+                (self.n_cases() as u128) * (self.frequency.len() as u128),
                 "solve",
                 "solves"
             ),

@@ -62,7 +62,7 @@ fn plan() -> SweepPlan {
         "test",
         vec![],
         vec![Vary::parse("contact.conformity=20,30").expect("vary")],
-        FrequencyAxis {
+        FrequencyAxis::Grid {
             start_hz: 10.0,
             stop_hz: 100.0,
             points: 2,

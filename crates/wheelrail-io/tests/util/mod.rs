@@ -37,7 +37,7 @@ impl Drop for TempDir {
 }
 
 pub fn axis() -> FrequencyAxis {
-    FrequencyAxis {
+    FrequencyAxis::Grid {
         start_hz: 10.0,
         stop_hz: 1000.0,
         points: 5,
