@@ -12,7 +12,9 @@ pub struct StabilityCmd {
     /// Contact model(s); default: all three.
     #[arg(long, value_parser = ["low-spin", "high-spin", "two-point", "exact"])]
     model: Vec<String>,
-    /// Upper end of the frequency axis of the contour (Hz).
+    /// Upper end of the frequency axis of the contour (Hz). There is no `--freq` grid or
+    /// list: the argument principle needs the whole imaginary axis up to this frequency,
+    /// not chosen frequencies.
     #[arg(long, default_value_t = stability::DEFAULT_RANGE_HZ.1, allow_hyphen_values = true)]
     max_freq_hz: f64,
     /// Also run the sweep over K, steady creepages (four sign combinations, two magnitudes), V and mu.

@@ -7,7 +7,7 @@ use serde_json::json;
 use wheelrail::case::ContactModel;
 use wheelrail_io::outputs::stream::{self, SWEEP_MAX_FREQUENCIES};
 use wheelrail_io::outputs::sweep_rows;
-use wheelrail_io::sweep::{self, FrequencyAxis, RunOptions, Shard, SweepPlan, Vary};
+use wheelrail_io::sweep::{self, RunOptions, Shard, SweepPlan, Vary};
 
 use super::FreqArgs;
 use crate::output::errln;
@@ -132,20 +132,10 @@ impl SweepCmd {
             .iter()
             .map(|v| Vary::parse(v))
             .collect::<Result<Vec<_>, _>>()?;
-        if self
-            .freq
-            .freq
-            .as_deref()
-            .is_some_and(|f| wheelrail_io::deck::parse_freq_list(f).is_some())
-        {
-            return Err(CliError::Usage(
-                "sweep --freq takes a grid START:STOP:N (Hz): the sweep's frequency axis is a grid in its manifest; a list F1,F2,... is accepted by receptance, response and wear-modes".into(),
-            ));
-        }
-        let grid = self.freq.grid(m0.frequency)?;
+        let axis = self.freq.axis(m0.frequency)?;
         stream::check_held_whole(
             "a sweep case",
-            grid.points,
+            axis.len(),
             SWEEP_MAX_FREQUENCIES,
             "use fewer frequencies (each case's rows are held until its chunk is written)",
         )?;
@@ -153,7 +143,7 @@ impl SweepCmd {
             which.name(),
             args.set.clone(),
             varies,
-            FrequencyAxis::from_grid(&grid),
+            axis,
             self.chunk_size,
         )?;
         let shard = match &self.shard {

@@ -46,7 +46,7 @@ pub struct Request {
     /// Overrides, `{KEY: VALUE}` (each one `--set KEY=VALUE`, in key order).
     #[serde(default)]
     pub set: serde_json::Map<String, serde_json::Value>,
-    /// Frequency grid `START:STOP:N` (Hz) (`--freq`).
+    /// Frequency grid `START:STOP:N` (Hz) or list `F1,F2,...` (Hz) (`--freq`).
     pub freq: Option<String>,
     /// Linear spacing (`--freq-linear`).
     #[serde(default)]
@@ -233,18 +233,21 @@ fn model_of(req: &Request, default: &str) -> Result<ContactModel, Failure> {
 }
 
 fn freqs_of(req: &Request, grid: wheelrail::params::FrequencyGrid) -> Result<Vec<f64>, Failure> {
-    let g = FreqArgs {
+    // a grid START:STOP:N or a list F1,F2,... (issue 11 §3), as the command line's --freq
+    let args = FreqArgs {
         freq: req.freq.clone(),
         freq_linear: req.freq_linear,
-    }
-    .grid(grid)?;
-    if g.points > MAX_FREQ_POINTS {
+    };
+    let n = match args.list()? {
+        Some(list) => list.len(),
+        None => args.grid(grid)?.points,
+    };
+    if n > MAX_FREQ_POINTS {
         return Err(usage(format!(
-            "--freq: {} points; the server computes at most {MAX_FREQ_POINTS} (use the command line for more)",
-            g.points
+            "--freq: {n} points; the server computes at most {MAX_FREQ_POINTS} (use the command line for more)"
         )));
     }
-    Ok(g.frequencies_hz())
+    args.frequencies(grid)
 }
 
 /// The conformities of a growth map: `START:STOP:N`, linear, each a valid K.

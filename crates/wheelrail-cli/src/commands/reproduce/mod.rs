@@ -25,10 +25,13 @@ pub struct ReproduceCmd {
     /// Output directory (created if needed).
     #[arg(long, default_value = "out")]
     out: PathBuf,
-    /// Frequencies of the line figures (log-spaced over the deck's range; ≥ 2).
+    /// Frequencies of the line figures (log-spaced over the deck's range; ≥ 2). A count,
+    /// not a `--freq` list: the figures are curves over Part 2's range (a list of
+    /// frequencies is taken by receptance, response, wear-modes and sweep).
     #[arg(long, default_value_t = 400, value_parser = at_least_two)]
     points: usize,
-    /// Frequencies of the Fig. 7 surfaces (≥ 2).
+    /// Frequencies of the Fig. 7 surfaces (≥ 2; a count, not a list: the surfaces span
+    /// the deck's range).
     #[arg(long, default_value_t = 300, value_parser = at_least_two)]
     surface_points: usize,
     /// Conformity values of the Fig. 7 surfaces (20 to 100; ≥ 2).
