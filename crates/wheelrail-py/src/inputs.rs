@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use wheelrail::case::ContactModel;
 use wheelrail::params::{FrequencyGrid, Spacing};
+use wheelrail_io::sweep::FrequencyAxis;
 use wheelrail_io::{Deck, DeckError};
 
 use crate::Failure;
@@ -352,6 +353,25 @@ impl FreqInput {
         }
     }
 
+    /// The frequency axis of a sweep: given values (a `"F1,F2,..."` string, a number, an
+    /// array), which must be strictly increasing, as the command line's
+    /// `sweep --freq F1,F2,...`; else the grid of [`FreqInput::grid`].
+    pub fn axis(&self, linear: bool, deck_grid: FrequencyGrid) -> Result<FrequencyAxis, Failure> {
+        match self {
+            FreqInput::Values(v) => {
+                if linear {
+                    return Err(Failure::usage(
+                        "freq_linear applies to the deck's grid or a \"START:STOP:N\" grid, not to given frequencies",
+                    ));
+                }
+                check_values(v)?;
+                FrequencyAxis::list(v.clone())
+                    .map_err(|e| Failure::usage(format!("freq_hz: {e}")))
+            }
+            _ => Ok(FrequencyAxis::from_grid(&self.grid(linear, deck_grid)?)),
+        }
+    }
+
     /// The grid: the deck's, overridden by a `START:STOP:N` string and `linear`
     /// (the command line's `FreqArgs::grid`, same checks and messages). Given values
     /// are no grid: an error.
@@ -360,8 +380,8 @@ impl FreqInput {
         match self {
             FreqInput::Deck => {}
             FreqInput::Values(_) => {
-                return Err(Failure::usage(
-                    "a sweep's frequencies are a grid: give freq_hz as \"START:STOP:N\" (with freq_linear for linear spacing) or set the deck's frequency.* keys",
+                return Err(Failure::internal(
+                    "given frequencies are no grid (FreqInput::axis takes them)",
                 ))
             }
             FreqInput::Grid(spec) => {

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use wheelrail::case::ContactModel;
 use wheelrail_io::outputs::{self};
 use wheelrail_io::spec::{self, Kind};
-use wheelrail_io::sweep::{self, FrequencyAxis, SweepError, SweepPlan, Vary};
+use wheelrail_io::sweep::{self, SweepError, SweepPlan, Vary};
 use wheelrail_io::Deck;
 
 use crate::inputs::{DeckInput, FreqInput};
@@ -363,15 +363,16 @@ pub(crate) fn sweep_cases(
         }
         // As the command line: the base deck is reference → preset → file; `set=` goes
         // into the plan (applied to every case before its varied values); the
-        // frequency axis comes from the base deck's grid, overridden by `freq_hz`.
+        // frequency axis comes from the base deck's grid, overridden by `freq_hz` (a grid
+        // "START:STOP:N", or a strictly increasing list: a "F1,F2,..." string or an array).
         let base = input.base()?;
         let m0 = base.validate()?;
-        let grid = freq.grid(freq_linear, m0.frequency)?;
+        let axis = freq.axis(freq_linear, m0.frequency)?;
         let plan = SweepPlan::new(
             which.name(),
             input.sets.clone(),
             vs,
-            FrequencyAxis::from_grid(&grid),
+            axis,
             chunk_size,
         )?;
         if !quantity.is_empty() {

@@ -113,8 +113,12 @@ def test_python_only_argument_errors():
         wheelrail.contact(deck=3)
     with pytest.raises(wheelrail.DeckError, match="unknown quantity `w`"):
         wheelrail.sweep_cases({"contact.conformity": "20:30:2"}, quantity="w")
-    with pytest.raises(wheelrail.DeckError, match="a grid"):
-        wheelrail.sweep_cases({"contact.conformity": "20:30:2"}, freq_hz=[100.0, 200.0])
+    # a sweep's list must be strictly increasing (issue 11 §3), as the command line's
+    with pytest.raises(wheelrail.DeckError, match="strictly increasing") as e:
+        wheelrail.sweep_cases({"contact.conformity": "20:30:2"}, freq_hz=[200.0, 100.0])
+    assert "100 Hz is not above frequency 1 = 200 Hz" in str(e.value)
+    with pytest.raises(wheelrail.DeckError, match="strictly increasing"):
+        wheelrail.sweep_cases({"contact.conformity": "20:30:2"}, freq_hz="100,100")
     with pytest.raises(wheelrail.DeckError, match="at least one"):
         wheelrail.sweep({})
     cases = wheelrail.sweep_cases({"contact.conformity": "20:30:2"}, freq_hz="100:200:2")

@@ -69,6 +69,28 @@ def test_sweep_equals_cli_csv(cli, tmp_path, model, kw, quantity):
         assert sorted(s.response) == sorted(quantity)
 
 
+def test_sweep_with_a_frequency_list_equals_cli_csv(cli, tmp_path):
+    # issue 11 §3: `sweep --freq 100,500,1650` and freq_hz="100,500,1650" (or the array)
+    # give the same plan and the same numbers (bit for bit: one code path)
+    out = tmp_path / "sweep"
+    p = run_cli(cli, ["sweep", *VARY_CLI, "--freq", "100,500,1650", "--out", str(out),
+                      "--quiet", "--threads", "2"])
+    assert p.returncode == 0, p.stderr
+    manifest = json.loads((out / "sweep.json").read_text())
+    assert manifest["plan"]["frequency"] == {"list_hz": [100.0, 500.0, 1650.0]}
+    s = wheelrail.sweep(VARY, freq_hz="100,500,1650")
+    for f in ("100,500,1650", np.array([100.0, 500.0, 1650.0])):
+        cases = wheelrail.sweep_cases(VARY, freq_hz=f)
+        assert json.loads(cases.plan) == manifest["plan"]
+    np.testing.assert_array_equal(s.frequency_hz, [100.0, 500.0, 1650.0])
+    rows = list(csv.DictReader((out / "sweep.csv").open()))
+    assert len(rows) == 10 * len(s.response) * 3
+    for row in rows:
+        i, j = int(row["case"]), [100.0, 500.0, 1650.0].index(float(row["frequency_hz"]))
+        z = s.response[row["quantity"]][i, j]
+        assert float(row["re"]) == z.real and float(row["im"]) == z.imag
+
+
 def test_cases_are_indexed_pure_and_picklable():
     cases = wheelrail.sweep_cases(VARY, freq_hz="100:2000:12", set={"contact.friction": 0.3})
     assert len(cases) == 10

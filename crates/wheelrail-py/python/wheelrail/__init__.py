@@ -426,7 +426,7 @@ def sweep_cases(
     vary: VaryLike,
     *,
     model: str = "high-spin",
-    freq_hz: Union[None, str] = None,
+    freq_hz: FreqLike = None,
     freq_linear: bool = False,
     quantity: Union[None, str, Sequence[str]] = None,
     chunk_size: int = _native.DEFAULT_CHUNK_SIZE,
@@ -446,9 +446,12 @@ def sweep_cases(
     model
         The contact model solved for every case.
     freq_hz
-        The frequency grid of every case: ``None`` for the deck's (deck file and
-        preset; as on the command line, ``set=`` does not change a sweep's grid) or
-        ``"START:STOP:N"`` (Hz; log unless ``freq_linear``).
+        The frequencies of every case: ``None`` for the deck's grid (deck file and
+        preset; as on the command line, ``set=`` does not change a sweep's grid),
+        ``"START:STOP:N"`` (Hz; log unless ``freq_linear``), or a list of frequencies
+        (Hz) as ``"F1,F2,..."`` (the command line's ``sweep --freq 100,500,1650``), a
+        number or an array: each finite, > 0 and ≤ 1e12 Hz, strictly increasing (no
+        duplicates).
     quantity
         Keep only these quantities of :func:`response` (e.g. ``["w_w", "r_theta_m"]``);
         default all.
@@ -564,7 +567,7 @@ def sweep(
     vary: VaryLike,
     *,
     model: str = "high-spin",
-    freq_hz: Union[None, str] = None,
+    freq_hz: FreqLike = None,
     freq_linear: bool = False,
     quantity: Union[None, str, Sequence[str]] = None,
     threads: Optional[int] = None,

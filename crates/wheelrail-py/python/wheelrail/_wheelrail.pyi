@@ -138,7 +138,7 @@ def sweep_cases(
     vary: Union[Mapping[str, Any], Sequence[str], str],
     *,
     model: str = "high-spin",
-    freq_hz: Optional[str] = None,
+    freq_hz: _Freq = None,
     freq_linear: bool = False,
     quantity: Union[None, str, Sequence[str]] = None,
     chunk_size: int = ...,
