@@ -52,6 +52,12 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
             json!({"freq": "20:2500:30"}),
             vec!["wear-modes", "--json", "--freq", "20:2500:30"],
         ),
+        // a list of frequencies (issue 11 §3), as the command line's --freq F1,F2,...
+        (
+            "response",
+            json!({"model": "high-spin", "freq": "100,500,1650"}),
+            vec!["response", "--json", "--model", "high-spin", "--freq", "100,500,1650"],
+        ),
         (
             "stability",
             json!({"models": ["high-spin"], "max_freq_hz": 2000.0}),
