@@ -63,7 +63,7 @@ fn list_sweep_equals_single_response_runs() {
     // (a single-frequency run starts the track's roots cold, a list may warm-start them);
     // measured: equal to the last bit.
     let out = tmp("equal");
-    let freqs = [100.0, 500.0, 1650.0];
+    let freqs: [f64; 3] = [100.0, 500.0, 1650.0];
     let o = run(&[
         "sweep",
         "--vary",

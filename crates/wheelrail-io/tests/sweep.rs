@@ -218,7 +218,9 @@ fn plan_errors() {
         SweepPlan::new("m", vec!["contact.load_n=-1".into()], vec![], axis(), 2).unwrap_err();
     assert!(bad_set.to_string().contains("contact.load_n"), "{bad_set}");
     let mut ax = axis();
-    ax.stop_hz = 5.0;
+    if let FrequencyAxis::Grid { stop_hz, .. } = &mut ax {
+        *stop_hz = 5.0;
+    }
     let freq = SweepPlan::new("m", vec![], vec![], ax, 2).unwrap_err();
     assert!(freq.to_string().contains("greater than start"), "{freq}");
 }

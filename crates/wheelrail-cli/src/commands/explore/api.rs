@@ -247,7 +247,7 @@ fn freqs_of(req: &Request, grid: wheelrail::params::FrequencyGrid) -> Result<Vec
             "--freq: {n} points; the server computes at most {MAX_FREQ_POINTS} (use the command line for more)"
         )));
     }
-    args.frequencies(grid)
+    Ok(args.frequencies(grid)?)
 }
 
 /// The conformities of a growth map: `START:STOP:N`, linear, each a valid K.
