@@ -221,7 +221,7 @@ fn copy_dir(from: &Path, to: &Path) {
 #[test]
 fn grid_sweep_written_before_lists_resumes_with_its_fingerprint() {
     // tests/fixtures/grid_sweep_before_lists/ was written by the binary before this
-    // change (branch i11 at 0ce0460) with exactly these arguments. If a deck key is added
+    // change (branch i11b at f1b36db, which refused a list) with exactly these arguments. If a deck key is added
     // or a default changes, the base deck, and so the fingerprint, changes for a reason
     // that is not the frequency axis: regenerate the fixture with the binary before that
     // change.
@@ -253,7 +253,7 @@ fn grid_sweep_written_before_lists_resumes_with_its_fingerprint() {
     assert_eq!(s["cases_solved"], 0, "{s}");
     assert_eq!(std::fs::read(dir.join("sweep.json")).expect("m"), manifest);
     let v: serde_json::Value = serde_json::from_slice(&manifest).expect("json");
-    assert_eq!(v["fingerprint"], "fnv1a64:745dfde28ac159db");
+    assert_eq!(v["fingerprint"], "fnv1a64:673578c3bbbd84f4");
     assert_eq!(std::fs::read(dir.join("sweep.csv")).expect("merged"), csv);
     let _ = std::fs::remove_dir_all(&dir);
 }
