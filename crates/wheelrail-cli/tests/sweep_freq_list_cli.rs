@@ -52,7 +52,10 @@ fn rows(csv: &Path) -> Rows {
             num(fi).to_bits(),
             f[qi].to_string(),
         );
-        assert!(out.insert(key, (num(ri), num(ii))).is_none(), "one row per key: {l}");
+        assert!(
+            out.insert(key, (num(ri), num(ii))).is_none(),
+            "one row per key: {l}"
+        );
     }
     out
 }
@@ -114,7 +117,10 @@ fn list_sweep_equals_single_response_runs() {
                 let scale = re.hypot(im).max(f64::MIN_POSITIVE);
                 let d = (sre - re).hypot(sim - im) / scale;
                 worst = worst.max(d);
-                assert!(d <= 1e-10, "case {case} {f} Hz {q}: {sre}+{sim}i vs {re}+{im}i");
+                assert!(
+                    d <= 1e-10,
+                    "case {case} {f} Hz {q}: {sre}+{sim}i vs {re}+{im}i"
+                );
                 compared += 1;
             }
         }
@@ -188,15 +194,24 @@ fn killed_list_sweep_resumes_to_identical_bytes() {
     assert!(!killed.join("sweep.csv").exists());
     let manifest = std::fs::read(killed.join("sweep.json")).expect("manifest");
 
-    let o = bin().args(kill_args(&killed, &list)).output().expect("resume");
+    let o = bin()
+        .args(kill_args(&killed, &list))
+        .output()
+        .expect("resume");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = summary(&o);
     assert!(
         s["chunks_skipped"].as_u64().unwrap_or(0) as usize + 1 >= done,
         "finished chunks kept: {s}"
     );
-    assert_eq!(std::fs::read(killed.join("sweep.json")).expect("m"), manifest);
-    let o = bin().args(kill_args(&clean, &list)).output().expect("clean");
+    assert_eq!(
+        std::fs::read(killed.join("sweep.json")).expect("m"),
+        manifest
+    );
+    let o = bin()
+        .args(kill_args(&clean, &list))
+        .output()
+        .expect("clean");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let a = std::fs::read(killed.join("sweep.csv")).expect("resumed");
     let b = std::fs::read(clean.join("sweep.csv")).expect("clean");
@@ -225,7 +240,8 @@ fn grid_sweep_written_before_lists_resumes_with_its_fingerprint() {
     // or a default changes, the base deck, and so the fingerprint, changes for a reason
     // that is not the frequency axis: regenerate the fixture with the binary before that
     // change.
-    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/grid_sweep_before_lists");
+    let fixture =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/grid_sweep_before_lists");
     let dir = tmp("old-grid");
     copy_dir(&fixture, &dir);
     let manifest = std::fs::read(dir.join("sweep.json")).expect("manifest");
@@ -291,7 +307,10 @@ fn bad_lists_exit_2_naming_the_value_and_write_nothing() {
         ]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "--freq {list}: {err}");
-        assert!(err.contains(&format!("--freq {list}")), "names the argument: {err}");
+        assert!(
+            err.contains(&format!("--freq {list}")),
+            "names the argument: {err}"
+        );
         assert!(err.contains(want), "--freq {list}: {err}");
         assert!(!out.exists(), "--freq {list}: nothing written");
     }
@@ -307,12 +326,15 @@ fn bad_lists_exit_2_naming_the_value_and_write_nothing() {
         out.to_str().expect("utf8"),
     ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("--freq-linear applies to a START:STOP:N grid"));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("--freq-linear applies to a START:STOP:N grid")
+    );
     assert!(!out.exists());
     // single runs take a list in the order given, but the bound of every grid holds
     let o = run(&["receptance", "--freq", "100,2e12", "--json"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("2e12 Hz is not a finite frequency > 0 and ≤ 1e12 Hz"));
+    assert!(String::from_utf8_lossy(&o.stderr)
+        .contains("2e12 Hz is not a finite frequency > 0 and ≤ 1e12 Hz"));
     let o = run(&["receptance", "--freq", "500,100", "--json"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
@@ -321,7 +343,10 @@ fn bad_lists_exit_2_naming_the_value_and_write_nothing() {
 fn help_says_where_a_list_applies() {
     let help = |cmd: &str| String::from_utf8_lossy(&run(&[cmd, "--help"]).stdout).to_string();
     for cmd in ["sweep", "receptance", "response", "wear-modes"] {
-        assert!(help(cmd).contains("F1,F2,..."), "{cmd} --help names the list form");
+        assert!(
+            help(cmd).contains("F1,F2,..."),
+            "{cmd} --help names the list form"
+        );
     }
     assert!(
         help("sweep").contains("strictly increasing"),

@@ -155,7 +155,10 @@ fn list_axis_round_trips_and_is_fingerprinted() {
     let mut other = sorted.clone();
     other[1] = 501.0;
     assert_ne!(fp, list_plan(other).fingerprint(&base).expect("fp"));
-    assert_eq!(plan.describe_size(), "12 cases × 4 frequencies = 48 solves, in 4 chunks of 3 cases");
+    assert_eq!(
+        plan.describe_size(),
+        "12 cases × 4 frequencies = 48 solves, in 4 chunks of 3 cases"
+    );
 }
 
 #[test]
@@ -214,7 +217,10 @@ fn bad_lists_are_refused_with_the_value() {
     let m = bad(vec![100.0, 0.0]);
     assert!(m.contains("frequency 2 = 0") && m.contains("> 0 Hz"), "{m}");
     let m = bad(vec![100.0, 2e12]);
-    assert!(m.contains("frequency 2 = 2e12") && m.contains("≤ 1e12 Hz"), "{m}");
+    assert!(
+        m.contains("frequency 2 = 2e12") && m.contains("≤ 1e12 Hz"),
+        "{m}"
+    );
     let m = bad(vec![f64::NAN]);
     assert!(m.contains("frequency 1 =") && m.contains("finite"), "{m}");
     let m = bad(vec![500.0, 100.0]);
@@ -224,17 +230,26 @@ fn bad_lists_are_refused_with_the_value() {
         "{m}"
     );
     let m = bad(vec![100.0, 500.0, 500.0]);
-    assert!(m.contains("frequency 3 = 500 Hz is not above frequency 2 = 500 Hz"), "{m}");
+    assert!(
+        m.contains("frequency 3 = 500 Hz is not above frequency 2 = 500 Hz"),
+        "{m}"
+    );
     // a manifest whose axis is neither form, or both, says so
     let mut j = serde_json::to_value(list_plan(vec![100.0])).expect("json");
     j["frequency"]["points"] = 3.into();
-    let e = SweepPlan::from_json(&j.to_string()).unwrap_err().to_string();
+    let e = SweepPlan::from_json(&j.to_string())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("both `list_hz` and grid fields"), "{e}");
     j["frequency"] = serde_json::json!({"start_hz": 10.0, "points": 3});
-    let e = SweepPlan::from_json(&j.to_string()).unwrap_err().to_string();
+    let e = SweepPlan::from_json(&j.to_string())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("lacks stop_hz, spacing"), "{e}");
     // and a list read from JSON is checked like one given on the command line
     j["frequency"] = serde_json::json!({"list_hz": [200.0, 100.0]});
-    let e = SweepPlan::from_json(&j.to_string()).unwrap_err().to_string();
+    let e = SweepPlan::from_json(&j.to_string())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("strictly increasing"), "{e}");
 }

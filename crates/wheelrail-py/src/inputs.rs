@@ -365,8 +365,7 @@ impl FreqInput {
                     ));
                 }
                 check_values(v)?;
-                FrequencyAxis::list(v.clone())
-                    .map_err(|e| Failure::usage(format!("freq_hz: {e}")))
+                FrequencyAxis::list(v.clone()).map_err(|e| Failure::usage(format!("freq_hz: {e}")))
             }
             _ => Ok(FrequencyAxis::from_grid(&self.grid(linear, deck_grid)?)),
         }

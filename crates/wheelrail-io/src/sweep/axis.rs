@@ -179,12 +179,7 @@ impl FrequencyAxis {
                 }
             ),
             FrequencyAxis::List { list_hz } => {
-                let join = |v: &[f64]| {
-                    v.iter()
-                        .map(|&f| compact(f))
-                        .collect::<Vec<_>>()
-                        .join(",")
-                };
+                let join = |v: &[f64]| v.iter().map(|&f| compact(f)).collect::<Vec<_>>().join(",");
                 let n = list_hz.len();
                 if n > 8 {
                     format!(
