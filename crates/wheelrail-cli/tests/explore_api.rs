@@ -15,7 +15,14 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
         (
             "contact",
             json!({"preset": "paper-1997", "set": {"contact.conformity": 21}}),
-            vec!["--preset", "paper-1997", "--set", "contact.conformity=21", "contact", "--json"],
+            vec![
+                "--preset",
+                "paper-1997",
+                "--set",
+                "contact.conformity=21",
+                "contact",
+                "--json",
+            ],
         ),
         (
             "receptance",
@@ -30,22 +37,57 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
         (
             "response",
             json!({"model": "high-spin", "set": {"contact.conformity": 21, "support.pad": "hard"}, "freq": "20:2500:50"}),
-            vec!["--set", "contact.conformity=21", "--set", "support.pad=hard", "response", "--json", "--model", "high-spin", "--freq", "20:2500:50"],
+            vec![
+                "--set",
+                "contact.conformity=21",
+                "--set",
+                "support.pad=hard",
+                "response",
+                "--json",
+                "--model",
+                "high-spin",
+                "--freq",
+                "20:2500:50",
+            ],
         ),
         (
             "response",
             json!({"model": "two-point", "freq": "20:2500:30", "freq_linear": true}),
-            vec!["response", "--json", "--model", "two-point", "--freq", "20:2500:30", "--freq-linear"],
+            vec![
+                "response",
+                "--json",
+                "--model",
+                "two-point",
+                "--freq",
+                "20:2500:30",
+                "--freq-linear",
+            ],
         ),
         (
             "response",
             json!({"model": "low-spin", "deck": "[contact]\nfriction = 0.3\n", "freq": "20:2500:30"}),
-            vec!["--set", "contact.friction=0.3", "response", "--json", "--model", "low-spin", "--freq", "20:2500:30"],
+            vec![
+                "--set",
+                "contact.friction=0.3",
+                "response",
+                "--json",
+                "--model",
+                "low-spin",
+                "--freq",
+                "20:2500:30",
+            ],
         ),
         (
             "response",
             json!({"deck": {"ripple": {"rotation_rad": -3.3e-4}}, "freq": "20:2500:30"}),
-            vec!["--set", "ripple.rotation_rad=-3.3e-4", "response", "--json", "--freq", "20:2500:30"],
+            vec![
+                "--set",
+                "ripple.rotation_rad=-3.3e-4",
+                "response",
+                "--json",
+                "--freq",
+                "20:2500:30",
+            ],
         ),
         (
             "wear-modes",
@@ -56,12 +98,26 @@ fn cases() -> Vec<(&'static str, serde_json::Value, Vec<&'static str>)> {
         (
             "response",
             json!({"model": "high-spin", "freq": "100,500,1650"}),
-            vec!["response", "--json", "--model", "high-spin", "--freq", "100,500,1650"],
+            vec![
+                "response",
+                "--json",
+                "--model",
+                "high-spin",
+                "--freq",
+                "100,500,1650",
+            ],
         ),
         (
             "stability",
             json!({"models": ["high-spin"], "max_freq_hz": 2000.0}),
-            vec!["stability", "--json", "--model", "high-spin", "--max-freq-hz", "2000"],
+            vec![
+                "stability",
+                "--json",
+                "--model",
+                "high-spin",
+                "--max-freq-hz",
+                "2000",
+            ],
         ),
     ]
 }
@@ -172,7 +228,10 @@ fn bad_input_is_400_with_the_cli_message() {
     );
     assert_eq!(r.status, 400);
     let msg = r.json()["error"].as_str().expect("error").to_string();
-    assert!(msg.contains("contact.friction") && msg.contains("<request deck>:2"), "{msg}");
+    assert!(
+        msg.contains("contact.friction") && msg.contains("<request deck>:2"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -180,18 +239,64 @@ fn bad_requests_are_refused_with_a_reason() {
     let srv = ServerProcess::start();
     let cases: Vec<(&str, &[u8], u16, &str)> = vec![
         ("/api/response", b"{not json", 400, "bad JSON request"),
-        ("/api/response", b"{\"bogus\": 1}", 400, "unknown field `bogus`"),
-        ("/api/response", b"{\"freq_hz\": 100}", 400, "`freq_hz` does not apply to `response`"),
-        ("/api/response", b"{\"set\": {\"contact.conformity\": [1]}}", 400, "needs a number or a string"),
-        ("/api/response", b"{\"model\": \"rigid\"}", 400, "unknown model `rigid`"),
-        ("/api/response", b"{\"freq\": \"20:2500:100000\"}", 400, "at most 20000"),
-        ("/api/growth-map", b"{\"model\": \"two-point\"}", 400, "not a single-point model"),
-        ("/api/growth-map", b"{\"ks\": \"20:100:1000\"}", 400, "N out of range"),
-        ("/api/frobnicate", b"{}", 404, "unknown command `frobnicate`"),
+        (
+            "/api/response",
+            b"{\"bogus\": 1}",
+            400,
+            "unknown field `bogus`",
+        ),
+        (
+            "/api/response",
+            b"{\"freq_hz\": 100}",
+            400,
+            "`freq_hz` does not apply to `response`",
+        ),
+        (
+            "/api/response",
+            b"{\"set\": {\"contact.conformity\": [1]}}",
+            400,
+            "needs a number or a string",
+        ),
+        (
+            "/api/response",
+            b"{\"model\": \"rigid\"}",
+            400,
+            "unknown model `rigid`",
+        ),
+        (
+            "/api/response",
+            b"{\"freq\": \"20:2500:100000\"}",
+            400,
+            "at most 20000",
+        ),
+        (
+            "/api/growth-map",
+            b"{\"model\": \"two-point\"}",
+            400,
+            "not a single-point model",
+        ),
+        (
+            "/api/growth-map",
+            b"{\"ks\": \"20:100:1000\"}",
+            400,
+            "N out of range",
+        ),
+        (
+            "/api/frobnicate",
+            b"{}",
+            404,
+            "unknown command `frobnicate`",
+        ),
     ];
     for (path, body, status, needle) in cases {
         let r = request(&srv.addr, "POST", path, body);
-        assert_eq!(r.status, status, "{path} {}: {}", String::from_utf8_lossy(body), r.text());
+        assert_eq!(
+            r.status,
+            status,
+            "{path} {}: {}",
+            String::from_utf8_lossy(body),
+            r.text()
+        );
         let msg = r.json()["error"].as_str().expect("error").to_string();
         assert!(msg.contains(needle), "{path}: {msg:?} lacks {needle:?}");
     }
@@ -207,7 +312,13 @@ fn bad_requests_are_refused_with_a_reason() {
     let page = request(&srv.addr, "GET", "/", b"");
     assert_eq!(page.status, 200);
     assert!(page.text().contains("app.js"));
-    for a in ["app.js", "app.css", "uPlot.iife.min.js", "uPlot.min.css", "uPlot.LICENSE.txt"] {
+    for a in [
+        "app.js",
+        "app.css",
+        "uPlot.iife.min.js",
+        "uPlot.min.css",
+        "uPlot.LICENSE.txt",
+    ] {
         let r = request(&srv.addr, "GET", &format!("/assets/{a}"), b"");
         assert_eq!(r.status, 200, "{a}");
         assert!(!r.body.is_empty(), "{a}");

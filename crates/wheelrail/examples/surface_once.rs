@@ -20,9 +20,7 @@ fn main() -> AnyResult<()> {
     }
     .frequencies_hz();
     let ks: Vec<f64> = (0..81).map(|i| 20.0 + i as f64).collect();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let sum = pool.install(|| -> Result<f64> {
         let track = Track::new(&model)?;
         let rail: Vec<RailReceptance> = track.sweep(&freqs)?;

@@ -58,7 +58,16 @@ fn worst_error(model: &Model, which: ContactModel, fixed: bool) -> f64 {
         // point locked carries the cancellation of the larger ones)
         let rho = model.rail.profile_radius_m;
         let kh = sp.hertz_stiffness_n_per_m();
-        let w = [1.0, 1.0, rho, rho, 1.0 / kh, 1.0 / kh, 1.0 / kh, 1.0 / (kh * rho)];
+        let w = [
+            1.0,
+            1.0,
+            rho,
+            rho,
+            1.0 / kh,
+            1.0 / kh,
+            1.0 / kh,
+            1.0 / (kh * rho),
+        ];
         for (inp, x) in ins.iter().zip(got.iter()) {
             let r = lu.solve(&sp.rhs(inp));
             let scale = (0..N).map(|j| w[j] * r[j].norm()).fold(0.0, f64::max);

@@ -5,8 +5,8 @@
 pub mod contact;
 pub mod corrugate;
 pub mod creep;
-pub mod positions;
 pub mod explore;
+pub mod positions;
 pub mod quantity;
 pub mod receptance;
 pub mod response;
@@ -18,8 +18,8 @@ pub mod wear;
 
 pub use contact::ContactSummary;
 pub use creep::{creep_json, law_json};
-pub use positions::{compute_positions, positions_csv, positions_json, PositionSet};
 pub use explore::{growth_map_json, schema_json};
+pub use positions::{compute_positions, positions_csv, positions_json, PositionSet};
 pub use receptance::receptance_json;
 pub use response::{compute, layout_json, response_json, sweep_rows, ResponseSet, Series};
 pub use stability::{analyse, stability_json, stability_rows, sweep_cases, StabilityRow};

@@ -196,9 +196,7 @@ impl Simulation {
         let mut st = pass.start();
         let mut file = match csv {
             Some(p) => {
-                let mut f = std::io::BufWriter::new(
-                    AtomicFile::create(p)?,
-                );
+                let mut f = std::io::BufWriter::new(AtomicFile::create(p)?);
                 writeln!(f, "{}", HISTORY_COLUMNS.join(",")).map_err(Error::file("write", p))?;
                 Some((p, f))
             }

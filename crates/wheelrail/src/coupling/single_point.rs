@@ -531,10 +531,8 @@ impl SinglePoint {
         let mut g = [[Z; 3]; 3];
         for (gi, li) in g.iter_mut().zip(lf.iter()) {
             for c in 0..3 {
-                gi[c] = li[c]
-                    + li[idx::THETA] * e[0][c]
-                    + li[idx::P] * e[1][c]
-                    + li[idx::QY] * e[3][c];
+                gi[c] =
+                    li[c] + li[idx::THETA] * e[0][c] + li[idx::P] * e[1][c] + li[idx::QY] * e[3][c];
             }
         }
         // C = I − H_R G

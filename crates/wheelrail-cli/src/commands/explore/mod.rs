@@ -179,7 +179,9 @@ fn respond(rq: tiny_http::Request, status: u16, content_type: &str, body: Vec<u8
 }
 
 fn error_body(message: &str) -> Vec<u8> {
-    serde_json::json!({ "error": message }).to_string().into_bytes()
+    serde_json::json!({ "error": message })
+        .to_string()
+        .into_bytes()
 }
 
 const JSON: &str = "application/json; charset=utf-8";
