@@ -125,7 +125,7 @@ pub(crate) fn rolling_contact<'py>(
     preset: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let input = DeckInput::extract(deck, preset, set)?;
+    let input = DeckInput::extract(py, deck, preset, set)?;
     run_json(py, move || {
         let m = input.load()?.validate()?;
         let (case, k) = outputs::rolling_contact::solve(&m)?;
