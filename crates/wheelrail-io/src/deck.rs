@@ -693,7 +693,7 @@ pub fn parse_freq_list(spec: &str) -> Option<Result<Vec<f64>, String>> {
     }
     let bad = |why: String| {
         format!(
-            "--freq {}: {why}; expected START:STOP:N (Hz) or a list F1,F2,... of frequencies > 0 Hz, e.g. --freq 100,500,1650",
+            "--freq {}: {why}; expected START:STOP:N (Hz) or a list F1,F2,... of frequencies > 0 and ≤ 1e12 Hz, e.g. --freq 100,500,1650",
             clip(spec)
         )
     };
