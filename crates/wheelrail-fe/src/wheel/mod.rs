@@ -173,7 +173,6 @@ impl WheelFe {
         let mut ip = 0.0;
         let mut roll_w = vec![[0.0f64; 2]; mesh.n_nodes()];
         let mut rim_nodes = vec![false; mesh.n_nodes()];
-        let mut rim_mean_w = vec![0.0f64; mesh.n_nodes()];
         for e in 0..mesh.elements.len() {
             if mesh.element_region[e] == profile::REGION_RIM {
                 let conn = mesh.elements[e];
@@ -182,9 +181,6 @@ impl WheelFe {
                 }
                 for qp in quad_points(&mesh.element_coords(e)) {
                     ip += qp.w * ((qp.y - r0).powi(2) + (qp.z - a0).powi(2));
-                    for i in 0..9 {
-                        rim_mean_w[conn[i]] += qp.w * qp.n[i] / ar;
-                    }
                     for i in 0..9 {
                         // β = ∫[(a − a0) U_r − (r − r0) U_a] dA / I_p.
                         roll_w[conn[i]][0] += qp.w * qp.n[i] * (qp.z - a0);
