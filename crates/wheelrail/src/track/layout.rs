@@ -24,7 +24,9 @@ fn check_discrete_frequency(freq_hz: f64) -> Result<()> {
     Err(Error::InvalidParameter {
         name: "frequency with support.layout = \"discrete\"",
         value: freq_hz,
-        allowed: "<= 1e5 Hz (far above the rail models' validity; docs/model/discrete_support.md §9.5)".into(),
+        allowed:
+            "<= 1e5 Hz (far above the rail models' validity; docs/model/discrete_support.md §9.5)"
+                .into(),
     })
 }
 
