@@ -50,7 +50,7 @@ pub fn wheel_fingerprint(
     ))
 }
 
-/// Railhead receptances at R on a frequency grid (section_fe.md §4.1): H[i][j] from (T, N, M)
+/// Railhead receptances at R on a frequency grid (section_fe.md §4.1): H\[i\]\[j\] from (T, N, M)
 /// to (w2, w3, φ), units m/N, rad/N, rad/(N m).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RailReceptanceTable {
