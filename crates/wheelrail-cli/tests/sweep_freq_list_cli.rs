@@ -235,11 +235,13 @@ fn copy_dir(from: &Path, to: &Path) {
 
 #[test]
 fn grid_sweep_written_before_lists_resumes_with_its_fingerprint() {
-    // tests/fixtures/grid_sweep_before_lists/ was written by the binary before this
-    // change (branch i11b at f1b36db, which refused a list) with exactly these arguments. If a deck key is added
-    // or a default changes, the base deck, and so the fingerprint, changes for a reason
-    // that is not the frequency axis: regenerate the fixture with the binary before that
-    // change.
+    // tests/fixtures/grid_sweep_before_lists/ holds a grid sweep written with exactly these
+    // arguments: first by the binary before lists existed (i11b at f1b36db; same chunks and
+    // merged bytes), regenerated after the time-domain keys joined the deck (the base deck,
+    // so the fingerprint, changed for a reason that is not the frequency axis). That a grid
+    // axis is written and fingerprinted as before lists is pinned independently by
+    // wheelrail-io's `grid_axis_is_written_and_fingerprinted_as_before_lists`. Regenerate
+    // the fixture when a deck key is added or a default changes.
     let fixture =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/grid_sweep_before_lists");
     let dir = tmp("old-grid");
@@ -269,7 +271,7 @@ fn grid_sweep_written_before_lists_resumes_with_its_fingerprint() {
     assert_eq!(s["cases_solved"], 0, "{s}");
     assert_eq!(std::fs::read(dir.join("sweep.json")).expect("m"), manifest);
     let v: serde_json::Value = serde_json::from_slice(&manifest).expect("json");
-    assert_eq!(v["fingerprint"], "fnv1a64:673578c3bbbd84f4");
+    assert_eq!(v["fingerprint"], "fnv1a64:9d6775288fd07a52");
     assert_eq!(std::fs::read(dir.join("sweep.csv")).expect("merged"), csv);
     let _ = std::fs::remove_dir_all(&dir);
 }
