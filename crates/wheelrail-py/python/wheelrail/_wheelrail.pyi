@@ -36,6 +36,8 @@ __all__ = [
     "solve_cases",
     "presets",
     "rolling_contact",
+    "simulate",
+    "corrugate",
 ]
 __version__: str
 #: Default upper end of the stability contour (Hz).
