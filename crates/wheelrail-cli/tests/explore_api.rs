@@ -139,12 +139,18 @@ fn every_endpoint_returns_the_cli_json_byte_for_byte() {
         );
         let (code, stdout, stderr) = cli(&args);
         assert_eq!(code, 0, "{args:?}: {stderr}");
-        // the CLI prints the same text and a newline
+        // the server answers compact JSON; indented as the CLI indents it, it is the
+        // CLI's text byte for byte (same keys in the same order, same digits)
+        let pretty = serde_json::to_string_pretty(&r.json()).expect("re-serialise");
         assert_eq!(
-            format!("{}\n", r.text()),
+            format!("{pretty}\n"),
             stdout,
             "{cmd} {body} differs from `wheelrail {}`",
             args.join(" ")
+        );
+        assert!(
+            !r.text().contains("\n  "),
+            "{cmd}: the answer is not compact"
         );
     }
 }
@@ -239,6 +245,13 @@ fn fields_keep_a_subset_of_the_same_json() {
     assert_eq!(keys, ["frequency_hz", "response"]);
     assert_eq!(sub["response"], full["response"]);
     assert_eq!(sub["frequency_hz"], full["frequency_hz"]);
+    // every key asked alone is the full answer's value (`response` builds only those)
+    for key in full.as_object().expect("object").keys() {
+        sub_body["fields"] = json!([key]);
+        let one = post(&srv.addr, "response", &sub_body).json();
+        assert_eq!(one.as_object().map(|m| m.len()), Some(1), "{key}");
+        assert_eq!(one[key], full[key], "{key}");
+    }
     sub_body["fields"] = json!(["nope"]);
     let r = post(&srv.addr, "response", &sub_body);
     assert_eq!(r.status, 400);

@@ -21,7 +21,10 @@ pub use creep::{creep_json, law_json};
 pub use explore::{growth_map_json, schema_json};
 pub use positions::{compute_positions, positions_csv, positions_json, PositionSet};
 pub use receptance::receptance_json;
-pub use response::{compute, layout_json, response_json, sweep_rows, ResponseSet, Series};
+pub use response::{
+    compute, layout_json, response_json, response_json_only, sweep_rows, ResponseSet, Series,
+    RESPONSE_KEYS,
+};
 pub use stability::{analyse, stability_json, stability_rows, sweep_cases, StabilityRow};
 pub use wear::{wear_modes, wear_modes_json, WearMatrix};
 
@@ -64,6 +67,16 @@ pub fn check_finite(v: &serde_json::Value) -> Result<()> {
         }
     }
     walk(v, "")
+}
+
+/// Compact JSON text of an output (no whitespace; the same keys and numbers as
+/// [`json_string`]), refusing non-finite numbers ([`check_finite`]). For the explore API,
+/// where the pretty form's indentation is most of the bytes.
+pub fn json_compact(v: &serde_json::Value) -> Result<String> {
+    check_finite(v)?;
+    serde_json::to_string(v).map_err(|e| Error::NonFinite {
+        at: format!("(serialisation: {e})"),
+    })
 }
 
 /// Pretty JSON text of an output, refusing non-finite numbers ([`check_finite`]).

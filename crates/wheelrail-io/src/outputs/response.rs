@@ -200,31 +200,76 @@ fn verdicts(w: &[Complex64]) -> Vec<&'static str> {
     w.iter().map(|z| Verdict::of(*z).name()).collect()
 }
 
+/// The top-level keys of [`response_json`], in their order.
+pub const RESPONSE_KEYS: [&str; 13] = [
+    "model",
+    "deck",
+    "steady",
+    "frequency_hz",
+    "input",
+    "response",
+    "response_displacement",
+    "response_rotation",
+    "units",
+    "verdict",
+    "verdict_displacement",
+    "verdict_rotation",
+    "layout",
+];
+
 /// `wheelrail response --json` of a computed set: the resolved deck, the steady state, and
 /// the responses to Δ alone, ψ alone and both (their sum), with the Frederick–Valdivia
 /// verdicts and the unit of every quantity (from [`quantity`]).
 pub fn response_json(deck: &Deck, model: &Model, set: &ResponseSet) -> serde_json::Value {
-    let comb = set.combined();
-    let units: serde_json::Map<String, serde_json::Value> =
-        quantity::units_with_wheel(set.which, set.wheel)
-            .into_iter()
-            .map(|(n, u)| (n.to_string(), json!(u)))
-            .collect();
-    let w = |s: &Series| verdicts(s.get("w_w").map_or(&[][..], |v| &v[..]));
-    json!({
-        "model": set.which.name(),
-        "deck": deck.to_json(),
-        "steady": set.steady,
-        "frequency_hz": set.freqs,
-        "input": {"displacement_m": model.ripple.displacement_m, "rotation_rad": model.ripple.rotation_rad,
-                  "phase_reference": "amplitudes are complex relative to the input: the displacement response to Delta, the rotation response to psi; Delta and psi are in phase, so the combined response is their sum"},
-        "response": series_json(&comb),
-        "response_displacement": series_json(&set.displacement),
-        "response_rotation": series_json(&set.rotation),
-        "units": units,
-        "verdict": w(&comb),
-        "verdict_displacement": w(&set.displacement),
-        "verdict_rotation": w(&set.rotation),
-        "layout": layout_json(model),
-    })
+    response_json_only(deck, model, set, |_| true)
+}
+
+/// [`response_json`] restricted to the top-level keys for which `keep` is true (the others
+/// are not built at all: the explore page asks for the combined series only). The kept
+/// keys carry exactly the values of [`response_json`], in its order.
+pub fn response_json_only(
+    deck: &Deck,
+    model: &Model,
+    set: &ResponseSet,
+    keep: impl Fn(&str) -> bool,
+) -> serde_json::Value {
+    let w = |s: &Series| json!(verdicts(s.get("w_w").map_or(&[][..], |v| &v[..])));
+    let needs_combined = keep("response") || keep("verdict");
+    let comb = if needs_combined {
+        set.combined()
+    } else {
+        Series::new()
+    };
+    let mut map = serde_json::Map::new();
+    for key in RESPONSE_KEYS {
+        if !keep(key) {
+            continue;
+        }
+        let v = match key {
+            "model" => json!(set.which.name()),
+            "deck" => deck.to_json(),
+            "steady" => json!(set.steady),
+            "frequency_hz" => json!(set.freqs),
+            "input" => {
+                json!({"displacement_m": model.ripple.displacement_m, "rotation_rad": model.ripple.rotation_rad,
+                  "phase_reference": "amplitudes are complex relative to the input: the displacement response to Delta, the rotation response to psi; Delta and psi are in phase, so the combined response is their sum"})
+            }
+            "response" => series_json(&comb),
+            "response_displacement" => series_json(&set.displacement),
+            "response_rotation" => series_json(&set.rotation),
+            "units" => serde_json::Value::Object(
+                quantity::units_with_wheel(set.which, set.wheel)
+                    .into_iter()
+                    .map(|(n, u)| (n.to_string(), json!(u)))
+                    .collect(),
+            ),
+            "verdict" => w(&comb),
+            "verdict_displacement" => w(&set.displacement),
+            "verdict_rotation" => w(&set.rotation),
+            "layout" => layout_json(model),
+            _ => continue, // every key of RESPONSE_KEYS is matched above
+        };
+        map.insert(key.to_string(), v);
+    }
+    serde_json::Value::Object(map)
 }

@@ -6,7 +6,8 @@
 //!
 //! `"fields": [KEY, …]` (any command) keeps only those top-level keys of the JSON (the
 //! same keys and numbers, fewer of them: the page asks `response` for the combined
-//! series only, a third of the bytes).
+//! series only, a third of the bytes; `response` does not even build the others). The
+//! answer is compact JSON (no indentation), the same values as the command line's text.
 
 use serde::Deserialize;
 use wheelrail::case::ContactModel;
@@ -193,21 +194,41 @@ pub fn handle(command: &str, body: &[u8]) -> Result<Answer, Failure> {
     }
     let deck = load_deck(&req)?;
     let warnings = deck.unit_slip_warnings();
+    // `response` knows its keys before computing and builds only the requested ones
+    if let (Some(keep), "response") = (&req.fields, command) {
+        if let Some(bad) = keep
+            .iter()
+            .find(|k| !out::RESPONSE_KEYS.contains(&k.as_str()))
+        {
+            return Err(unknown_field(
+                command,
+                bad,
+                out::RESPONSE_KEYS.iter().copied(),
+            ));
+        }
+    }
     let mut v = run(command, &req, &deck)?;
     if let (Some(keep), serde_json::Value::Object(map)) = (&req.fields, &mut v) {
         if let Some(bad) = keep.iter().find(|k| !map.contains_key(k.as_str())) {
-            return Err(usage(format!(
-                "fields: `{}` is not a key of `{command}`'s JSON; keys: {}",
-                bad.chars().take(40).collect::<String>(),
-                map.keys().cloned().collect::<Vec<_>>().join(", ")
-            )));
+            return Err(unknown_field(command, bad, map.keys().map(|k| k.as_str())));
         }
         map.retain(|k, _| keep.contains(k));
     }
     Ok(Answer {
-        json: out::json_string(&v).map_err(Failure::from)?,
+        // compact: the same keys and numbers as the command line's pretty text, a third
+        // of the bytes (the indentation of one number per line is most of the pretty form)
+        json: out::json_compact(&v).map_err(Failure::from)?,
         warnings,
     })
+}
+
+/// HTTP 400 for a `fields` entry that is not a key of the command's JSON.
+fn unknown_field<'a>(command: &str, bad: &str, keys: impl Iterator<Item = &'a str>) -> Failure {
+    usage(format!(
+        "fields: `{}` is not a key of `{command}`'s JSON; keys: {}",
+        bad.chars().take(40).collect::<String>(),
+        keys.collect::<Vec<_>>().join(", ")
+    ))
 }
 
 /// The deck of a request, in the command line's order: reference, preset, deck, overrides.
@@ -342,7 +363,12 @@ fn run(command: &str, req: &Request, deck: &Deck) -> Result<serde_json::Value, F
             let m = deck.validate_for(&[which]).map_err(CliError::from)?;
             let freqs = freqs_of(req, m.frequency)?;
             let set = out::compute(&m, which, &freqs)?;
-            out::response_json(deck, &m, &set)
+            match &req.fields {
+                Some(keep) => {
+                    out::response_json_only(deck, &m, &set, |k| keep.iter().any(|f| f == k))
+                }
+                None => out::response_json(deck, &m, &set),
+            }
         }
         "wear-modes" => {
             let m = deck.validate_two_point().map_err(CliError::from)?;
