@@ -472,6 +472,8 @@
     for (let j = 0; j + 1 < nk; j++) {
       for (let i = 0; i + 1 < nf; i++) {
         const a = z[j][i], b = z[j][i + 1], cc = z[j + 1][i + 1], d = z[j + 1][i];
+        const neg = (a < 0) + (b < 0) + (cc < 0) + (d < 0);
+        if (neg === 0 || neg === 4) continue; // no zero crossing in this cell (most of them)
         const pts = [];
         const edge = (za, zb, xa, ya, xb, yb) => {
           if ((za < 0) !== (zb < 0)) { const t = za / (za - zb); pts.push([xa + t * (xb - xa), ya + t * (yb - ya)]); }
