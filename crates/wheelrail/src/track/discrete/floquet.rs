@@ -314,9 +314,21 @@ fn det_fast<const NW: usize>(sec: &Secular<NW>, wj: &[C; NW], w: C) -> (C, C, f6
     } else {
         det_terms::<NW, 1>(sec, wj, w, &mut y, &mut dy, &mut mag, &mut sr);
     }
-    let [k00, k01, k10, k11] = sec.kd;
-    if !sec.two {
-        return (ONE + y[0] * k00, dy[0] * k00, mag, sr);
+    let (det, ddet) = det_from_y(&y, &dy, &sec.kd, sec.two);
+    (det, ddet, mag, sr)
+}
+
+/// det A(w) and (det A)′(w) from the entries [Y₀₀, Y₀₁, Y₁₁] of the symmetric Y(w) and of
+/// Y′(w), and K_d as [k00, k01, k10, k11]: A = I + Y K_d, A′ = Y′ K_d
+/// (`docs/model/discrete_support.md` §9.1 step 2, the factored form of (5.3)); for N_s = 1
+/// (`two` false) only Y₀₀ and k00 are used. The one place of this formula: [`det_lanes`]
+/// (and the test reference [`det_fast`]) call it, so that both do the same operations in the
+/// same order.
+#[inline(always)]
+fn det_from_y(y: &[C; 3], dy: &[C; 3], kd: &[C; 4], two: bool) -> (C, C) {
+    let [k00, k01, k10, k11] = *kd;
+    if !two {
+        return (ONE + y[0] * k00, dy[0] * k00);
     }
     // A = I + Y K, A′ = Y′ K.
     let a00 = ONE + y[0] * k00 + y[1] * k10;
@@ -330,8 +342,6 @@ fn det_fast<const NW: usize>(sec: &Secular<NW>, wj: &[C; NW], w: C) -> (C, C, f6
     (
         a00 * a11 - a01 * a10,
         d00 * a11 + a00 * d11 - d01 * a10 - a01 * d10,
-        mag,
-        sr,
     )
 }
 
@@ -504,27 +514,11 @@ fn det_lanes<const NW: usize>(
     let mut f = [ZERO; NW];
     let mut df = [ZERO; NW];
     let mut sr = [ZERO; NW];
-    let [k00, k01, k10, k11] = sec.kd;
     for p in 0..NW {
         let y = [0, 1, 2].map(|e| C::new(yr[e][p], yi[e][p]));
         let dy = [0, 1, 2].map(|e| C::new(dyr[e][p], dyi[e][p]));
         sr[p] = C::new(srr[p], sri[p]);
-        if !sec.two {
-            f[p] = ONE + y[0] * k00;
-            df[p] = dy[0] * k00;
-            continue;
-        }
-        // A = I + Y K, A′ = Y′ K, as in det_fast.
-        let a00 = ONE + y[0] * k00 + y[1] * k10;
-        let a01 = y[0] * k01 + y[1] * k11;
-        let a10 = y[1] * k00 + y[2] * k10;
-        let a11 = ONE + y[1] * k01 + y[2] * k11;
-        let d00 = dy[0] * k00 + dy[1] * k10;
-        let d01 = dy[0] * k01 + dy[1] * k11;
-        let d10 = dy[1] * k00 + dy[2] * k10;
-        let d11 = dy[1] * k01 + dy[2] * k11;
-        f[p] = a00 * a11 - a01 * a10;
-        df[p] = d00 * a11 + a00 * d11 - d01 * a10 - a01 * d10;
+        (f[p], df[p]) = det_from_y(&y, &dy, &sec.kd, sec.two);
     }
     (f, df, mag, sr)
 }
