@@ -1,6 +1,7 @@
 //! The factorised solve of (7.2) (`docs/model/discrete_support.md` §9.1, (9.1)) against the
 //! direct one: C ∓ ΛE assembled entry by entry from (6.1) and factorised on its own.
 
+use super::roots::{newton_track, newton_track_scalar, Secular};
 use super::*;
 use crate::track::discrete::DiscreteTrack;
 use crate::Model;

@@ -1,0 +1,492 @@
+//! The Floquet roots w_p of (5.3) at one frequency: cold (polynomial and Aberth–Ehrlich),
+//! warm (Newton tracking of each root, Aberth–Ehrlich fallback) and their checks
+//! (`docs/model/discrete_support.md` §9.1 step 2, §9.2).
+
+use super::{recip, C, ONE, ZERO};
+use crate::error::{Error, Result};
+use crate::numerics::poly::{aberth_roots, abs1, quadratic_roots, AberthOptions};
+
+/// Largest number of free waves handled (polynomial buffers).
+pub(super) const MAX_WAVES: usize = 7;
+
+/// Relative distance below which two Floquet roots, or a root and a pole w_j, count as
+/// coincident (`docs/model/discrete_support.md` §9.2).
+const COINCIDENCE: f64 = 1e-12;
+/// Largest relative residual |det A(w)| / (1 + Σ|terms|) accepted after the polish (§9.2).
+const MAX_RESIDUAL: f64 = 1e-8;
+
+/// det(I + X) and its derivative for the N_s × N_s matrix X = Σ_j T_j/(w − w_j)
+/// (`docs/model/discrete_support.md` (5.3)); returns (det, d det/dw, magnitude of the terms,
+/// Σ_j 1/(w − w_j)).
+fn det_a<const NW: usize, const NS: usize>(
+    t: &[[[C; NS]; NS]; NW],
+    wj: &[C; NW],
+    w: C,
+) -> (C, C, f64, C) {
+    let mut x = [[ZERO; NS]; NS];
+    let mut dx = [[ZERO; NS]; NS];
+    let mut mag = 1.0;
+    let mut sr = ZERO;
+    for j in 0..NW {
+        let r = recip(w - wj[j]);
+        sr += r;
+        let r2 = r * r;
+        for a in 0..NS {
+            for b in 0..NS {
+                x[a][b] += t[j][a][b] * r;
+                dx[a][b] -= t[j][a][b] * r2;
+            }
+        }
+        mag += abs1(t[j][0][0] * r)
+            + if NS > 1 {
+                abs1(t[j][NS - 1][NS - 1] * r)
+            } else {
+                0.0
+            };
+    }
+    match NS {
+        1 => (ONE + x[0][0], dx[0][0], mag, sr),
+        _ => {
+            let a00 = ONE + x[0][0];
+            let a11 = ONE + x[1][1];
+            let det = a00 * a11 - x[0][1] * x[1][0];
+            let d = dx[0][0] * a11 + a00 * dx[1][1] - dx[0][1] * x[1][0] - x[0][1] * dx[1][0];
+            (det, d, mag, sr)
+        }
+    }
+}
+
+/// The Floquet roots w_p of (5.3) into `w` (`docs/model/discrete_support.md` §9.1 step 2),
+/// checked (§9.2). Warm (`warm`, N_w > 2): each root tracked alone by Newton's method on P
+/// from its start ([`newton_track`], §9.1); if that fails or its roots fail the checks,
+/// Aberth–Ehrlich on P(w) = det A(w) Π(w − w_j)
+/// evaluated through the rational form, P′/P = (det A)′/det A + Σ_j 1/(w − w_j), from the
+/// roots in `w`; if it fails, or its roots fail the checks, the cold start: the coefficients
+/// of P (§5), its roots (quadratic formula, or Aberth–Ehrlich from the Newton polygon), and
+/// Newton polishing on det A(w) itself.
+pub(super) fn floquet_roots<const NW: usize, const NS: usize>(
+    t: &[[[C; NS]; NS]; NW],
+    sec: &Secular<NW>,
+    wj: &[C; NW],
+    w: &mut [C; NW],
+    warm: bool,
+    freq_hz: f64,
+) -> Result<bool> {
+    if warm && NW > 2 && w.iter().all(|z| z.is_finite()) {
+        let mut trial = *w;
+        if let Some(res) = newton_track(sec, wj, &mut trial) {
+            if check_roots(wj, &trial, &res, freq_hz).is_ok() {
+                *w = trial;
+                return Ok(true);
+            }
+        }
+        let mut trial = *w;
+        if let Some(res) = rational_aberth(t, wj, &mut trial) {
+            if check_roots(wj, &trial, &res, freq_hz).is_ok() {
+                *w = trial;
+                return Ok(true);
+            }
+        }
+    }
+    let res = cold_roots(t, wj, w)?;
+    check_roots(wj, w, &res, freq_hz)?;
+    Ok(false)
+}
+
+/// det A(w) of (5.3) in the factored form of `docs/model/discrete_support.md` §9.1 step 2:
+/// T_j = f_j s_j s_jᵀ K_d (f_j = i sin(k_jL)ρ̂_j/2), so A(w) = I + Y(w) K_d with the
+/// symmetric Y(w) = Σ_j f_j s_j s_jᵀ/(w − w_j) (three sums for N_s = 2, one for N_s = 1).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Secular<const NW: usize> {
+    /// Per wave: f_j s_j0², f_j s_j0 s_j1, f_j s_j1² (the last two zero for N_s = 1).
+    pub(super) g: [[C; 3]; NW],
+    /// K_d as [k00, k01, k10, k11] (k00 only for N_s = 1).
+    pub(super) kd: [C; 4],
+    /// |T_j,00| + |T_j,11| (moduli; the residual scale of §9.2).
+    pub(super) tmag: [f64; NW],
+    /// N_s = 2.
+    pub(super) two: bool,
+}
+
+#[cfg(test)]
+/// (det A, d det A/dw, 1 + Σ_j (|T_j,00| + |T_j,11|)/|w − w_j|, Σ_j 1/(w − w_j)) from the
+/// factored form ([`Secular`]); the same quantities as [`det_a`] (its scale with moduli in
+/// place of |re| + |im|).
+#[inline]
+fn det_fast<const NW: usize>(sec: &Secular<NW>, wj: &[C; NW], w: C) -> (C, C, f64, C) {
+    // The same operations in the same order as one loop testing `sec.two` per wave; the
+    // test is hoisted so that the two loops are straight-line code.
+    let mut y = [ZERO; 3];
+    let mut dy = [ZERO; 3];
+    let mut mag = 1.0;
+    let mut sr = ZERO;
+    if sec.two {
+        det_terms::<NW, 3>(sec, wj, w, &mut y, &mut dy, &mut mag, &mut sr);
+    } else {
+        det_terms::<NW, 1>(sec, wj, w, &mut y, &mut dy, &mut mag, &mut sr);
+    }
+    let (det, ddet) = det_from_y(&y, &dy, &sec.kd, sec.two);
+    (det, ddet, mag, sr)
+}
+
+/// det A(w) and (det A)′(w) from the entries [Y₀₀, Y₀₁, Y₁₁] of the symmetric Y(w) and of
+/// Y′(w), and K_d as [k00, k01, k10, k11]: A = I + Y K_d, A′ = Y′ K_d
+/// (`docs/model/discrete_support.md` §9.1 step 2, the factored form of (5.3)); for N_s = 1
+/// (`two` false) only Y₀₀ and k00 are used. The one place of this formula: [`det_lanes`]
+/// (and the test reference [`det_fast`]) call it, so that both do the same operations in the
+/// same order.
+#[inline(always)]
+fn det_from_y(y: &[C; 3], dy: &[C; 3], kd: &[C; 4], two: bool) -> (C, C) {
+    let [k00, k01, k10, k11] = *kd;
+    if !two {
+        return (ONE + y[0] * k00, dy[0] * k00);
+    }
+    // A = I + Y K, A′ = Y′ K.
+    let a00 = ONE + y[0] * k00 + y[1] * k10;
+    let a01 = y[0] * k01 + y[1] * k11;
+    let a10 = y[1] * k00 + y[2] * k10;
+    let a11 = ONE + y[1] * k01 + y[2] * k11;
+    let d00 = dy[0] * k00 + dy[1] * k10;
+    let d01 = dy[0] * k01 + dy[1] * k11;
+    let d10 = dy[1] * k00 + dy[2] * k10;
+    let d11 = dy[1] * k01 + dy[2] * k11;
+    (
+        a00 * a11 - a01 * a10,
+        d00 * a11 + a00 * d11 - d01 * a10 - a01 * d10,
+    )
+}
+
+#[cfg(test)]
+/// The sums of [`det_fast`] over the waves, for the first `NY` of the three entries of Y.
+#[inline(always)]
+fn det_terms<const NW: usize, const NY: usize>(
+    sec: &Secular<NW>,
+    wj: &[C; NW],
+    w: C,
+    y: &mut [C; 3],
+    dy: &mut [C; 3],
+    mag: &mut f64,
+    sr: &mut C,
+) {
+    let (mut yl, mut dyl, mut m, mut s) = (*y, *dy, *mag, *sr);
+    for j in 0..NW {
+        let d = w - wj[j];
+        let nd = 1.0 / (d.re * d.re + d.im * d.im);
+        let r = C::new(d.re * nd, -d.im * nd);
+        s += r;
+        let r2 = r * r;
+        m += sec.tmag[j] * nd.sqrt();
+        let g = &sec.g[j];
+        for e in 0..NY {
+            yl[e] += g[e] * r;
+            dyl[e] -= g[e] * r2;
+        }
+    }
+    (*y, *dy, *mag, *sr) = (yl, dyl, m, s);
+}
+
+/// Largest number of Newton steps per root in [`newton_track`].
+const MAX_NEWTON: usize = 8;
+/// Relative residual below which [`newton_track`] stops (with a step ≤ 1e-8 relative): the
+/// check of §9.2, so that a root stopped alone passes it (a root with a small step but a
+/// larger residual, near a pole, takes one more step instead of failing).
+const NEWTON_RESIDUAL: f64 = MAX_RESIDUAL;
+
+/// [`newton_track`] one root at a time with the scalar [`det_fast`]: the reference the
+/// lane-wise version must equal bit for bit (tested).
+#[cfg(test)]
+pub(super) fn newton_track_scalar<const NW: usize>(
+    sec: &Secular<NW>,
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> Option<[f64; NW]> {
+    let mut res = [0.0; NW];
+    for p in 0..NW {
+        let mut z = w[p];
+        let mut done = false;
+        for _ in 0..MAX_NEWTON {
+            let (f, df, mag, sr) = det_fast(sec, wj, z);
+            let step = f * recip(df + f * sr);
+            if !step.is_finite() {
+                return None;
+            }
+            let r = abs1(f) / mag;
+            let small = abs1(step) <= 1e-8 * abs1(z);
+            z -= step;
+            if small && r <= NEWTON_RESIDUAL {
+                res[p] = r;
+                done = true;
+                break;
+            }
+        }
+        if !done {
+            return None;
+        }
+        w[p] = z;
+    }
+    Some(res)
+}
+
+/// Warm roots by Newton's method on P (P/P′ = det A/((det A)′ + det A Σ_j 1/(w − w_j))),
+/// each root alone from its start in `w` (§9.1 step 2): stops when the step is below 1e-8
+/// relative and the relative residual below [`NEWTON_RESIDUAL`], and applies the step as the
+/// final polish, as [`rational_aberth`] does for all roots at once. Returns the relative residuals of the last evaluations, or `None` if a root did
+/// not converge in [`MAX_NEWTON`] steps (the caller then checks the roots, §9.2: a
+/// collision of two tracks or a root at a pole sends it to the Aberth fallback).
+///
+/// The six roots are iterated in lockstep, lane p performing exactly the operations of the
+/// one-root-at-a-time iteration on root p (the same IEEE operations in the same order, so the
+/// same bits; a lane that has stopped is no longer updated): the per-wave sums of det A are
+/// then independent across lanes, which the compiler vectorises
+/// (`docs/model/discrete_support.md` §9.1 step 2).
+pub(super) fn newton_track<const NW: usize>(
+    sec: &Secular<NW>,
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> Option<[f64; NW]> {
+    let mut res = [0.0; NW];
+    let mut zr = w.map(|z| z.re);
+    let mut zi = w.map(|z| z.im);
+    let mut done = [false; NW];
+    for _ in 0..MAX_NEWTON {
+        let (f, df, mag, sr) = det_lanes(sec, wj, &zr, &zi);
+        for p in 0..NW {
+            if done[p] {
+                continue;
+            }
+            let z = C::new(zr[p], zi[p]);
+            let step = f[p] * recip(df[p] + f[p] * sr[p]);
+            if !step.is_finite() {
+                return None;
+            }
+            let r = abs1(f[p]) / mag[p];
+            let small = abs1(step) <= 1e-8 * abs1(z);
+            let z = z - step;
+            (zr[p], zi[p]) = (z.re, z.im);
+            if small && r <= NEWTON_RESIDUAL {
+                res[p] = r;
+                done[p] = true;
+            }
+        }
+        if done.iter().all(|&d| d) {
+            break;
+        }
+    }
+    if !done.iter().all(|&d| d) {
+        return None;
+    }
+    for p in 0..NW {
+        w[p] = C::new(zr[p], zi[p]);
+    }
+    Some(res)
+}
+
+/// [`det_fast`] at NW points (zr + i zi) at once, lane by lane with exactly its operations
+/// (split real and imaginary parts; the complex products written out as `Complex64`'s).
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+fn det_lanes<const NW: usize>(
+    sec: &Secular<NW>,
+    wj: &[C; NW],
+    zr: &[f64; NW],
+    zi: &[f64; NW],
+) -> ([C; NW], [C; NW], [f64; NW], [C; NW]) {
+    let ny = if sec.two { 3 } else { 1 };
+    let (mut yr, mut yi) = ([[0.0; NW]; 3], [[0.0; NW]; 3]);
+    let (mut dyr, mut dyi) = ([[0.0; NW]; 3], [[0.0; NW]; 3]);
+    let mut mag = [1.0; NW];
+    let (mut srr, mut sri) = ([0.0; NW], [0.0; NW]);
+    for j in 0..NW {
+        let (wr, wi) = (wj[j].re, wj[j].im);
+        let tm = sec.tmag[j];
+        let (mut rr, mut ri) = ([0.0; NW], [0.0; NW]);
+        let (mut r2r, mut r2i) = ([0.0; NW], [0.0; NW]);
+        for p in 0..NW {
+            let (dr, di) = (zr[p] - wr, zi[p] - wi);
+            let nd = 1.0 / (dr * dr + di * di);
+            rr[p] = dr * nd;
+            ri[p] = -di * nd;
+            srr[p] += rr[p];
+            sri[p] += ri[p];
+            r2r[p] = rr[p] * rr[p] - ri[p] * ri[p];
+            r2i[p] = rr[p] * ri[p] + ri[p] * rr[p];
+            mag[p] += tm * nd.sqrt();
+        }
+        for e in 0..ny {
+            let (gr, gi) = (sec.g[j][e].re, sec.g[j][e].im);
+            for p in 0..NW {
+                yr[e][p] += gr * rr[p] - gi * ri[p];
+                yi[e][p] += gr * ri[p] + gi * rr[p];
+                dyr[e][p] -= gr * r2r[p] - gi * r2i[p];
+                dyi[e][p] -= gr * r2i[p] + gi * r2r[p];
+            }
+        }
+    }
+    let mut f = [ZERO; NW];
+    let mut df = [ZERO; NW];
+    let mut sr = [ZERO; NW];
+    for p in 0..NW {
+        let y = [0, 1, 2].map(|e| C::new(yr[e][p], yi[e][p]));
+        let dy = [0, 1, 2].map(|e| C::new(dyr[e][p], dyi[e][p]));
+        sr[p] = C::new(srr[p], sri[p]);
+        (f[p], df[p]) = det_from_y(&y, &dy, &sec.kd, sec.two);
+    }
+    (f, df, mag, sr)
+}
+
+/// Warm Aberth–Ehrlich iteration (total step, at most 8 sweeps) on P through the rational
+/// form; stops when every Newton step P/P′ is below 1e-8 relative and applies it as the
+/// final polish (leaving an error of the order of its square). Returns the relative residuals |det A|/Σ|terms| of the last evaluation, or
+/// `None` if it did not converge.
+fn rational_aberth<const NW: usize, const NS: usize>(
+    t: &[[[C; NS]; NS]; NW],
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> Option<[f64; NW]> {
+    let mut res = [0.0; NW];
+    let mut step = [ZERO; NW];
+    for _ in 0..8 {
+        let mut small = true;
+        for p in 0..NW {
+            let (f, df, mag, sr) = det_a(t, wj, w[p]);
+            res[p] = abs1(f) / mag;
+            // P/P′ = f/(f′ + f Σ r)
+            step[p] = f * recip(df + f * sr);
+            if !step[p].is_finite() {
+                return None;
+            }
+            small &= abs1(step[p]) <= 1e-8 * abs1(w[p]);
+        }
+        if small {
+            for p in 0..NW {
+                w[p] -= step[p];
+            }
+            return Some(res);
+        }
+        let old = *w;
+        for p in 0..NW {
+            let mut sum = ZERO;
+            for m in 0..NW {
+                if m != p {
+                    sum += recip(old[p] - old[m]);
+                }
+            }
+            w[p] = old[p] - step[p] * recip(ONE - step[p] * sum);
+        }
+    }
+    None
+}
+
+/// Cold roots: the polynomial P (§5), its roots, and up to three Newton steps on det A(w)
+/// each kept only if it lowers |det A|. Returns the relative residuals.
+fn cold_roots<const NW: usize, const NS: usize>(
+    t: &[[[C; NS]; NS]; NW],
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> Result<[f64; NW]> {
+    let mut poly = product_except(wj, [usize::MAX, usize::MAX]);
+    for j in 0..NW {
+        let tr: C = (0..NS).map(|a| t[j][a][a]).sum();
+        let p = product_except(wj, [j, usize::MAX]);
+        for n in 0..NW {
+            poly[n] += tr * p[n];
+        }
+    }
+    if NS == 2 {
+        for a in 0..NW {
+            for b in (a + 1)..NW {
+                let (x, y) = (&t[a], &t[b]);
+                let d = x[0][0] * y[NS - 1][NS - 1] + x[NS - 1][NS - 1] * y[0][0]
+                    - x[0][NS - 1] * y[NS - 1][0]
+                    - x[NS - 1][0] * y[0][NS - 1];
+                let p = product_except(wj, [a, b]);
+                for n in 0..NW - 1 {
+                    poly[n] += d * p[n];
+                }
+            }
+        }
+    }
+    if NW == 2 {
+        let (r0, r1) = quadratic_roots(poly[2], poly[1], poly[0])?;
+        w[0] = r0;
+        w[1] = r1;
+    } else {
+        aberth_roots(&poly[..=NW], &mut w[..], AberthOptions::default())?;
+    }
+    let mut res = [0.0; NW];
+    for p in 0..NW {
+        let (mut f, mut df, mut mag, _) = det_a(t, wj, w[p]);
+        for _ in 0..3 {
+            if abs1(f) <= 1e-13 * mag || abs1(df).is_nan() || abs1(df) <= 0.0 {
+                break;
+            }
+            let cand = w[p] - f * recip(df);
+            let (f2, df2, mag2, _) = det_a(t, wj, cand);
+            if cand.is_finite() && abs1(f2) < abs1(f) {
+                w[p] = cand;
+                (f, df, mag) = (f2, df2, mag2);
+            } else {
+                break;
+            }
+        }
+        res[p] = abs1(f) / mag;
+    }
+    Ok(res)
+}
+
+/// The checks of §9.2 on roots `w` with relative residuals `res`.
+fn check_roots<const NW: usize>(
+    wj: &[C; NW],
+    w: &[C; NW],
+    res: &[f64; NW],
+    freq_hz: f64,
+) -> Result<()> {
+    for p in 0..NW {
+        if res[p].is_nan() || res[p] > MAX_RESIDUAL {
+            return Err(Error::NoConvergence {
+                what: "Floquet root of the discretely supported rail",
+                detail: format!(
+                    "root {p} at {freq_hz} Hz: residual |det A(w)| = {:e} (relative) > {MAX_RESIDUAL:e}",
+                    res[p]
+                ),
+            });
+        }
+        for j in 0..NW {
+            if abs1(w[p] - wj[j]) <= COINCIDENCE * abs1(wj[j]).max(abs1(w[p])) {
+                return Err(Error::Singular {
+                    what: "Floquet root at a free-wave pole (a wave the supports do not see)",
+                    freq_hz,
+                });
+            }
+        }
+        for r in 0..p {
+            if abs1(w[p] - w[r]) <= COINCIDENCE * abs1(w[p]).max(abs1(w[r])) {
+                return Err(Error::Singular {
+                    what: "coincident Floquet roots",
+                    freq_hz,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Ascending coefficients of Π_{l ∉ skip} (w − w_l), into a buffer of MAX_WAVES + 1.
+fn product_except<const NW: usize>(wj: &[C; NW], skip: [usize; 2]) -> [C; MAX_WAVES + 1] {
+    let mut p = [ZERO; MAX_WAVES + 1];
+    p[0] = ONE;
+    let mut deg = 0;
+    for (l, &r) in wj.iter().enumerate() {
+        if l == skip[0] || l == skip[1] {
+            continue;
+        }
+        // p ← p·(w − r)
+        for i in (0..=deg + 1).rev() {
+            let hi = if i > 0 { p[i - 1] } else { ZERO };
+            let lo = if i <= deg { p[i] } else { ZERO };
+            p[i] = hi - r * lo;
+        }
+        deg += 1;
+    }
+    p
+}
