@@ -108,7 +108,6 @@ pub(super) struct Secular<const NW: usize> {
     pub(super) two: bool,
 }
 
-#[cfg(test)]
 /// (det A, d det A/dw, 1 + Σ_j (|T_j,00| + |T_j,11|)/|w − w_j|, Σ_j 1/(w − w_j)) from the
 /// factored form ([`Secular`]); the same quantities as [`det_a`] (its scale with moduli in
 /// place of |re| + |im|).
@@ -156,7 +155,6 @@ fn det_from_y(y: &[C; 3], dy: &[C; 3], kd: &[C; 4], two: bool) -> (C, C) {
     )
 }
 
-#[cfg(test)]
 /// The sums of [`det_fast`] over the waves, for the first `NY` of the three entries of Y.
 #[inline(always)]
 fn det_terms<const NW: usize, const NY: usize>(
@@ -230,15 +228,18 @@ pub(super) fn newton_track_scalar<const NW: usize>(
 /// Warm roots by Newton's method on P (P/P′ = det A/((det A)′ + det A Σ_j 1/(w − w_j))),
 /// each root alone from its start in `w` (§9.1 step 2): stops when the step is below 1e-8
 /// relative and the relative residual below [`NEWTON_RESIDUAL`], and applies the step as the
-/// final polish, as [`rational_aberth`] does for all roots at once. Returns the relative residuals of the last evaluations, or `None` if a root did
-/// not converge in [`MAX_NEWTON`] steps (the caller then checks the roots, §9.2: a
-/// collision of two tracks or a root at a pole sends it to the Aberth fallback).
+/// final polish, as [`rational_aberth`] does for all roots at once. Returns the relative
+/// residuals of the last evaluations, or `None` if a root did not converge in
+/// [`MAX_NEWTON`] steps (the caller then checks the roots, §9.2: a collision of two tracks or
+/// a root at a pole sends it to the Aberth fallback).
 ///
-/// The six roots are iterated in lockstep, lane p performing exactly the operations of the
+/// The roots are iterated in lockstep, lane p performing exactly the operations of the
 /// one-root-at-a-time iteration on root p (the same IEEE operations in the same order, so the
 /// same bits; a lane that has stopped is no longer updated): the per-wave sums of det A are
 /// then independent across lanes, which the compiler vectorises
-/// (`docs/model/discrete_support.md` §9.1 step 2).
+/// (`docs/model/discrete_support.md` §9.1 step 2). Once at most [`SCALAR_TAIL`] roots are
+/// left, they are finished one by one with the scalar evaluation [`det_fast`] (the same
+/// operations as a lane, so again the same bits) instead of evaluating all the lanes.
 pub(super) fn newton_track<const NW: usize>(
     sec: &Secular<NW>,
     wj: &[C; NW],
@@ -248,37 +249,69 @@ pub(super) fn newton_track<const NW: usize>(
     let mut zr = w.map(|z| z.re);
     let mut zi = w.map(|z| z.im);
     let mut done = [false; NW];
-    for _ in 0..MAX_NEWTON {
+    let mut left = NW;
+    let mut iter = 0;
+    while iter < MAX_NEWTON && left > SCALAR_TAIL {
+        iter += 1;
         let (f, df, mag, sr) = det_lanes(sec, wj, &zr, &zi);
         for p in 0..NW {
             if done[p] {
                 continue;
             }
-            let z = C::new(zr[p], zi[p]);
-            let step = f[p] * recip(df[p] + f[p] * sr[p]);
-            if !step.is_finite() {
-                return None;
-            }
-            let r = abs1(f[p]) / mag[p];
-            let small = abs1(step) <= 1e-8 * abs1(z);
-            let z = z - step;
+            let (z, stop) = newton_update(C::new(zr[p], zi[p]), f[p], df[p], mag[p], sr[p])?;
             (zr[p], zi[p]) = (z.re, z.im);
-            if small && r <= NEWTON_RESIDUAL {
+            if let Some(r) = stop {
                 res[p] = r;
                 done[p] = true;
+                left -= 1;
             }
         }
-        if done.iter().all(|&d| d) {
-            break;
-        }
     }
-    if !done.iter().all(|&d| d) {
-        return None;
+    for p in 0..NW {
+        if done[p] {
+            continue;
+        }
+        // The remaining lanes alone, with the iterations they have left.
+        let mut z = C::new(zr[p], zi[p]);
+        for _ in iter..MAX_NEWTON {
+            let (f, df, mag, sr) = det_fast(sec, wj, z);
+            let (next, stop) = newton_update(z, f, df, mag, sr)?;
+            z = next;
+            if let Some(r) = stop {
+                res[p] = r;
+                done[p] = true;
+                break;
+            }
+        }
+        if !done[p] {
+            return None;
+        }
+        (zr[p], zi[p]) = (z.re, z.im);
     }
     for p in 0..NW {
         w[p] = C::new(zr[p], zi[p]);
     }
     Some(res)
+}
+
+/// Largest number of roots left that [`newton_track`] finishes one by one with [`det_fast`]
+/// rather than with the lanes of [`det_lanes`] (which evaluate every lane).
+const SCALAR_TAIL: usize = 2;
+
+/// One Newton step of [`newton_track`] at `z` from (det A, (det A)′, residual scale,
+/// Σ_j 1/(z − w_j)) there: the new iterate, and the relative residual if the root has
+/// converged (step ≤ 1e-8 relative and residual ≤ [`NEWTON_RESIDUAL`]); `None` for a step
+/// that is not finite.
+#[inline(always)]
+fn newton_update(z: C, f: C, df: C, mag: f64, sr: C) -> Option<(C, Option<f64>)> {
+    let step = f * recip(df + f * sr);
+    if !step.is_finite() {
+        return None;
+    }
+    let r = abs1(f) / mag;
+    let small = abs1(step) <= 1e-8 * abs1(z);
+    let stop = (small && r <= NEWTON_RESIDUAL).then_some(r);
+    Some((z - step, stop))
 }
 
 /// [`det_fast`] at NW points (zr + i zi) at once, lane by lane with exactly its operations
