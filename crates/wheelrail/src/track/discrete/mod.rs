@@ -402,15 +402,17 @@ impl DiscreteTrack {
     }
 }
 
-/// Memory of the last three frequencies' roots in a sweep of a [`DiscreteTrack`] (the
+/// Memory of the last four frequencies' roots in a sweep of a [`DiscreteTrack`] (the
 /// lateral free-rail dispersion roots λ = k² and the lateral Floquet roots w_p), for warm
 /// starts ([`DiscreteTrack::solve_tracked`]): the next start is their polynomial
-/// extrapolation in frequency — quadratic (Lagrange) when the three steps are comparable,
-/// otherwise linear, otherwise the last roots — as `track.md` §7 does for the continuous
-/// track. Start a fresh one for each sweep.
+/// extrapolation in frequency (`docs/model/discrete_support.md` §9.1 step 2) — cubic
+/// (Lagrange through the last four) when the steps are comparable, otherwise quadratic
+/// through the last three when those are, otherwise linear, otherwise the last roots —
+/// as `track.md` §7 does (quadratically) for the continuous track. Start a fresh one for
+/// each sweep.
 #[derive(Debug, Clone, Copy)]
 pub struct DiscreteTracker {
-    hist: [(f64, [Complex64; 6], [Complex64; 6]); 3],
+    hist: [(f64, [Complex64; 6], [Complex64; 6]); DiscreteTracker::DEPTH],
     len: usize,
 }
 
@@ -423,12 +425,14 @@ impl Default for DiscreteTracker {
 impl DiscreteTracker {
     /// Largest frequency ratio (–) across which the previous roots are used as a start.
     pub const MAX_WARM_RATIO: f64 = 1.25;
+    /// Frequencies remembered (cubic extrapolation).
+    const DEPTH: usize = 4;
 
     /// A tracker with no history (the next frequency is cold-started).
     pub fn new() -> Self {
         let z = [Complex64::new(0.0, 0.0); 6];
         DiscreteTracker {
-            hist: [(f64::NAN, z, z); 3],
+            hist: [(f64::NAN, z, z); Self::DEPTH],
             len: 0,
         }
     }
@@ -455,19 +459,40 @@ impl DiscreteTracker {
         if !(t.is_finite() && t.abs() <= 2.0) {
             return (a2, b2, true);
         }
-        if self.len == 3 {
-            let (f0, a0, b0) = self.hist[0];
-            let g = (f1 - f0) / h;
-            if g > 1.0 / 3.0 && g < 3.0 {
-                let x = freq_hz;
-                let w0 = (x - f1) * (x - f2) / ((f0 - f1) * (f0 - f2));
-                let w1 = (x - f0) * (x - f2) / ((f1 - f0) * (f1 - f2));
-                let w2 = (x - f0) * (x - f1) / ((f2 - f0) * (f2 - f1));
-                if w0.is_finite() && w1.is_finite() && w2.is_finite() {
-                    let a = core::array::from_fn(|n| a0[n] * w0 + a1[n] * w1 + a2[n] * w2);
-                    let b = core::array::from_fn(|n| b0[n] * w0 + b1[n] * w1 + b2[n] * w2);
-                    return (a, b, true);
+        // The most recent points whose steps are all comparable to the last one (ratio in
+        // (1/3, 3)), at most DEPTH: Lagrange extrapolation through them.
+        let mut m = 2;
+        while m < self.len {
+            let (fa, fb) = (self.hist[self.len - m - 1].0, self.hist[self.len - m].0);
+            let g = (fb - fa) / h;
+            if !(g > 1.0 / 3.0 && g < 3.0) {
+                break;
+            }
+            m += 1;
+        }
+        if m > 2 {
+            let pts = &self.hist[self.len - m..self.len];
+            let mut wts = [0.0; Self::DEPTH];
+            for (i, wt) in wts.iter_mut().enumerate().take(m) {
+                let mut v = 1.0;
+                for (k, pk) in pts.iter().enumerate() {
+                    if k != i {
+                        v *= (freq_hz - pk.0) / (pts[i].0 - pk.0);
+                    }
                 }
+                *wt = v;
+            }
+            if wts.iter().all(|w| w.is_finite()) {
+                let zero = Complex64::new(0.0, 0.0);
+                let mut a = [zero; 6];
+                let mut b = [zero; 6];
+                for (pk, &wt) in pts.iter().zip(&wts) {
+                    for n in 0..6 {
+                        a[n] += pk.1[n] * wt;
+                        b[n] += pk.2[n] * wt;
+                    }
+                }
+                return (a, b, true);
             }
         }
         let a = core::array::from_fn(|n| a2[n] + (a2[n] - a1[n]) * t);
@@ -490,11 +515,12 @@ impl DiscreteTracker {
             self.len = 1;
         } else if self.hist[self.len - 1].0.to_bits() == freq_hz.to_bits() {
             self.hist[self.len - 1] = entry;
-        } else if self.len < 3 {
+        } else if self.len < Self::DEPTH {
             self.hist[self.len] = entry;
             self.len += 1;
         } else {
-            self.hist = [self.hist[1], self.hist[2], entry];
+            self.hist.rotate_left(1);
+            self.hist[Self::DEPTH - 1] = entry;
         }
     }
 }
