@@ -296,7 +296,7 @@ pub(super) fn newton_track<const NW: usize>(
 
 /// Largest number of roots left that [`newton_track`] finishes one by one with [`det_fast`]
 /// rather than with the lanes of [`det_lanes`] (which evaluate every lane).
-const SCALAR_TAIL: usize = 2;
+const SCALAR_TAIL: usize = 3;
 
 /// One Newton step of [`newton_track`] at `z` from (det A, (det A)′, residual scale,
 /// Σ_j 1/(z − w_j)) there: the new iterate, and the relative residual if the root has
