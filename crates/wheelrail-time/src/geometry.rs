@@ -6,6 +6,7 @@ use wheelrail::geometry::hertz::Hertz;
 use wheelrail::geometry::ConformalGeometry;
 use wheelrail::Model;
 
+use crate::creep::CreepInput;
 use crate::error::Result;
 
 /// Which centre distance sets the contact direction (time_domain.md §3.2).
@@ -252,6 +253,21 @@ impl Contact {
     pub fn semi_axes(&self, p_n: f64) -> (f64, f64) {
         let s = (p_n / self.load_n).cbrt();
         (self.hertz.a_m * s, self.hertz.b_m * s)
+    }
+
+    /// The creep law's input at normal force P (N) and creepages ξ: the semi-axes by Hertz
+    /// scaling (§3.1), (0, 0) out of contact (P ≤ 0) (time_domain.md §3.3, §3.5).
+    pub fn creep_input(&self, p_n: f64, xi: [f64; 3]) -> CreepInput {
+        let (a, b) = if p_n > 0.0 {
+            self.semi_axes(p_n)
+        } else {
+            (0.0, 0.0)
+        };
+        CreepInput {
+            xi,
+            load_n: p_n,
+            semi_axes_m: [a, b],
+        }
     }
 }
 

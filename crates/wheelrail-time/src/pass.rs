@@ -490,16 +490,7 @@ impl Pass {
         let kin = self.contact.kinematics(u, rough.0, rough.1);
         let (p, dp) = self.contact.normal_force(kin.delta_m);
         let creep = self.contact.creepages(&kin, v);
-        let (a, b) = if p > 0.0 {
-            self.contact.semi_axes(p)
-        } else {
-            (0.0, 0.0)
-        };
-        let input = CreepInput {
-            xi: creep.xi,
-            load_n: p,
-            semi_axes_m: [a, b],
-        };
+        let input = self.contact.creep_input(p, creep.xi);
         let (out, state) = self.law.evaluate(&st.law, &input, self.step_s, jacobian)?;
         let mut loads = self.contact.rail_loads(p, out.q[1], &kin);
         loads[0] += kick;

@@ -11,7 +11,7 @@
 use num_complex::Complex64 as C;
 use wheelrail::numerics::cramer3::Cramer3;
 
-use crate::creep::{CreepInput, CreepOutput, LawState};
+use crate::creep::{CreepOutput, LawState};
 use crate::error::{Error, Result};
 use crate::geometry::Kinematics;
 use crate::rail::{RailFit, RailState};
@@ -62,16 +62,7 @@ impl Pass {
         let kin = self.contact.kinematics(u, 0.0, 0.0);
         let (p, _) = self.contact.normal_force(kin.delta_m);
         let creep = self.contact.creepages(&kin, v);
-        let (a, b) = if p > 0.0 {
-            self.contact.semi_axes(p)
-        } else {
-            (0.0, 0.0)
-        };
-        let input = CreepInput {
-            xi: creep.xi,
-            load_n: p,
-            semi_axes_m: [a, b],
-        };
+        let input = self.contact.creep_input(p, creep.xi);
         let (out, state) = self.law.steady(&input, self.step_s)?;
         Ok((kin, p, creep.xi, out, state))
     }
