@@ -5,7 +5,7 @@ use std::ops::ControlFlow;
 use criterion::{criterion_group, criterion_main, Criterion};
 use wheelrail::Model;
 use wheelrail_time::creep::{FastsimForm, LawKind};
-use wheelrail_time::pass::{Pass, PassOptions};
+use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::Roughness;
 use wheelrail_time::wear::{Corrugation, CorrugationOptions, TrafficClass, WearLaw};
@@ -25,21 +25,47 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("pass_1s");
     g.sample_size(10);
     // FASTSIM in the forms of time_domain.md §3.5 g (the default `Flat`, and `Strips` in
-    // parallel) and in the former one (§3.5 f), for a before/after in the same run.
+    // parallel) and in the former one (§3.5 f), for a before/after in the same run;
+    // `fastsim_50x50_merged`: the merged step of §3.5 h; `_fast`: with the `Corrected`
+    // iteration of §4.1.
     let fastsim = LawKind::Fastsim { nx: 50, ny: 50 };
-    for (name, law, fastsim_form) in [
+    for (name, law, fastsim_form, single) in [
         (
             "full_slip",
             LawKind::FullSlip { tabulated: true },
             FastsimForm::default(),
+            FastsimIteration::Chord,
         ),
-        ("fastsim_50x50", fastsim, FastsimForm::Flat),
+        (
+            "fastsim_50x50",
+            fastsim,
+            FastsimForm::Flat,
+            FastsimIteration::Chord,
+        ),
+        (
+            "fastsim_50x50_merged",
+            fastsim,
+            FastsimForm::Merged,
+            FastsimIteration::Chord,
+        ),
+        (
+            "fastsim_50x50_fast",
+            fastsim,
+            FastsimForm::Merged,
+            FastsimIteration::Corrected,
+        ),
         (
             "fastsim_50x50_parallel_strips",
             fastsim,
             FastsimForm::Strips,
+            FastsimIteration::Chord,
         ),
-        ("fastsim_50x50_buffered", fastsim, FastsimForm::Buffered),
+        (
+            "fastsim_50x50_buffered",
+            fastsim,
+            FastsimForm::Buffered,
+            FastsimIteration::Chord,
+        ),
     ] {
         let pass = Pass::new(
             &m,
@@ -51,6 +77,7 @@ fn bench(c: &mut Criterion) {
                 duration_s,
                 record_every: 10,
                 fastsim_form,
+                fastsim_iteration: single,
                 ..Default::default()
             },
         )

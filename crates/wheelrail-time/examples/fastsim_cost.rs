@@ -2,14 +2,15 @@
 //! `valgrind --tool=callgrind --toggle-collect='*measured*' target/release/examples/fastsim_cost fastsim 0.02`:
 //! a pass over the benchmark's broadband roughness (`benches/pass.rs`), continuous track,
 //! 10 µs step, with the law `fastsim` (50 × 50) or `full-slip`, for the given simulated time
-//! (s), and for FASTSIM the form `flat` (default), `strips`, `buffered` or `substeps` (time_domain.md
-//! §3.5 f, g) as the third argument; prints the number of steps, the mean iterations and the
+//! (s), and for FASTSIM the form `flat` (default), `strips`, `buffered`, `substeps` or
+//! `merged` (time_domain.md §3.5 f, g, h) as the third argument and the iteration `linearised`
+//! or `corrected` (§4.1; default the chord iteration) as the fourth; prints the number of steps, the mean iterations and the
 //! last contact force so nothing is optimised away.
 use std::ops::ControlFlow;
 
 use wheelrail::Model;
 use wheelrail_time::creep::{FastsimForm, LawKind};
-use wheelrail_time::pass::{Pass, PassOptions};
+use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::Roughness;
 use wheelrail_time::Result;
@@ -34,7 +35,13 @@ fn main() -> Result<()> {
         Some("buffered") => FastsimForm::Buffered,
         Some("substeps") => FastsimForm::Substeps,
         Some("strips") => FastsimForm::Strips,
+        Some("merged") => FastsimForm::Merged,
         _ => FastsimForm::Flat,
+    };
+    let single = match std::env::args().nth(4).as_deref() {
+        Some("linearised") => FastsimIteration::Linearised,
+        Some("corrected") => FastsimIteration::Corrected,
+        _ => FastsimIteration::Chord,
     };
     let m = Model::reference();
     let fit = RailFit::new(&m, RailFitOptions::default())?;
@@ -50,12 +57,13 @@ fn main() -> Result<()> {
             duration_s,
             record_every: 10,
             fastsim_form,
+            fastsim_iteration: single,
             ..Default::default()
         },
     )?;
     let (n, it, p) = measured_pass(&pass)?;
     println!(
-        "{} s ({fastsim_form:?}): {n} records, {it:.3} iterations per step, last P = {p:.9e} N",
+        "{} s ({fastsim_form:?}, {single:?}): {n} records, {it:.3} iterations per step, last P = {p:.9e} N",
         duration_s
     );
     Ok(())

@@ -56,6 +56,24 @@ pub struct PassOptions {
     /// same results to rounding; no effect on the other laws).
     #[serde(default)]
     pub fastsim_form: FastsimForm,
+    /// FASTSIM: how a step's contact equations are iterated (time_domain.md §4.1 "Single
+    /// evaluation"; no effect on the other laws).
+    #[serde(default)]
+    pub fastsim_iteration: FastsimIteration,
+}
+
+/// How a FASTSIM step is iterated (time_domain.md §4.1 "Single evaluation").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum FastsimIteration {
+    /// The chord iteration to the tolerance (the default, ≈ 2.5 evaluations per step).
+    #[default]
+    Chord,
+    /// One evaluation at the predictor; the contact equations solved on the law linearised
+    /// there, the state the predictor's (an approximation, §4.1).
+    Linearised,
+    /// As `Linearised`, then one evaluation at the solution, accepted (2 per step; the
+    /// state consistent with the step's input, §4.1).
+    Corrected,
 }
 
 impl Default for PassOptions {
@@ -74,6 +92,7 @@ impl Default for PassOptions {
             kick: None,
             fade_in_m: 0.0,
             fastsim_form: FastsimForm::default(),
+            fastsim_iteration: FastsimIteration::Chord,
         }
     }
 }
@@ -289,6 +308,10 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
     Some(x)
 }
 
+/// The largest correction of the rail loads from the predictor, relative to P0, that the
+/// single evaluation of a FASTSIM step accepts (time_domain.md §4.1 "Single evaluation").
+pub const SINGLE_EVALUATION_CORRECTION: f64 = 1e-3;
+
 /// Everything evaluated at one trial load vector.
 struct Eval {
     kin: Kinematics,
@@ -467,7 +490,9 @@ impl Pass {
         }
     }
 
-    /// Evaluate the contact at trial loads f (time_domain.md §4.1).
+    /// Evaluate the contact at trial loads f (time_domain.md §4.1), with the law, or with
+    /// the law linearised at the evaluation `lin` (the state then `LawState::None`: the
+    /// state of `lin` is the step's).
     fn eval(
         &self,
         st: &PassState,
@@ -476,6 +501,7 @@ impl Pass {
         rough: (f64, f64),
         kick: f64,
         jacobian: bool,
+        lin: Option<&Eval>,
     ) -> Result<Eval> {
         let g = &free.compliance;
         let gv = &free.admittance;
@@ -491,7 +517,22 @@ impl Pass {
         let (p, dp) = self.contact.normal_force(kin.delta_m);
         let creep = self.contact.creepages(&kin, v);
         let input = self.contact.creep_input(p, creep.xi);
-        let (out, state) = self.law.evaluate(&st.law, &input, self.step_s, jacobian)?;
+        let (out, state) = match lin {
+            None => self.law.evaluate(&st.law, &input, self.step_s, jacobian)?,
+            Some(e0) => {
+                // The law linearised at the predictor's evaluation e0 (§4.1 "Single
+                // evaluation"): Q = Q0 + ∂Q/∂ξ (ξ − ξ0) + ∂Q/∂P (P − P0), its state.
+                let mut out = e0.out;
+                for r in 0..3 {
+                    out.q[r] += (0..3)
+                        .map(|c| e0.out.d_xi[r][c] * (creep.xi[c] - e0.xi[c]))
+                        .sum::<f64>()
+                        + e0.out.d_load[r] * (p - e0.p);
+                }
+                // the state is e0's, moved in by the caller when the step is accepted
+                (out, LawState::None)
+            }
+        };
         let mut loads = self.contact.rail_loads(p, out.q[1], &kin);
         loads[0] += kick;
         Ok(Eval {
@@ -565,6 +606,61 @@ impl Pass {
         jr
     }
 
+    /// The step solved with the law linearised at the predictor's evaluation `e0` at loads
+    /// `f0` (time_domain.md §4.1 "Single evaluation"): Newton on the contact equations
+    /// with the chord matrix of `e0`; `None` (the caller iterates with the law) if the
+    /// contact is lost at either end, the correction of the loads exceeds
+    /// [`SINGLE_EVALUATION_CORRECTION`] P0, or it does not converge in `max_iterations`.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_linearised(
+        &self,
+        st: &PassState,
+        free: &crate::rail::FreeResponse,
+        e0: &Eval,
+        f0: [f64; 3],
+        rough: (f64, f64),
+        kick: f64,
+        tol: f64,
+    ) -> Result<Option<([f64; 3], Eval)>> {
+        if e0.p <= 0.0 {
+            return Ok(None);
+        }
+        let scale = [1.0, 1.0, 1.0 / self.contact.rho_m];
+        let jr = self.jacobian(e0, free);
+        let limit = SINGLE_EVALUATION_CORRECTION * self.contact.load_n;
+        let mut f = f0;
+        let mut e = None;
+        for _ in 0..self.options.max_iterations {
+            let ek = match &e {
+                None => e0,
+                Some(ek) => ek,
+            };
+            let r = [0, 1, 2].map(|i| f[i] - (ek.loads[i] - self.f0[i]));
+            let rn = (0..3).map(|i| (r[i] * scale[i]).abs()).fold(0.0, f64::max);
+            if e.is_some() && rn <= tol {
+                return Ok(e.map(|e| (f, e)));
+            }
+            let Some(d) = solve3(jr, r) else {
+                return Ok(None);
+            };
+            for i in 0..3 {
+                f[i] -= d[i];
+            }
+            let moved = (0..3)
+                .map(|i| ((f[i] - f0[i]) * scale[i]).abs())
+                .fold(0.0, f64::max);
+            if moved.is_nan() || moved > limit {
+                return Ok(None);
+            }
+            let el = self.eval(st, free, f, rough, kick, false, Some(e0))?;
+            if el.p <= 0.0 {
+                return Ok(None);
+            }
+            e = Some(el);
+        }
+        Ok(None)
+    }
+
     /// Advance `st` by up to `n` steps (time_domain.md §4.1). The callback gets the fraction
     /// done after every 1000 steps and may stop the run ([`Error::Interrupted`]).
     pub fn advance(
@@ -598,22 +694,31 @@ impl Pass {
             };
             let mut it = 0;
             let mut jr = [[0.0; 3]; 3];
+            let scale = [1.0, 1.0, 1.0 / self.contact.rho_m];
+            let rough = (rs.displacement_m, rs.rotation_rad);
+            let iteration = self.options.fastsim_iteration;
+            let single = chord && k >= 2 && iteration != FastsimIteration::Chord;
             let e = loop {
                 let want_jac = !chord || it == 0;
-                let e = self.eval(
-                    st,
-                    &free,
-                    f,
-                    (rs.displacement_m, rs.rotation_rad),
-                    kick,
-                    want_jac,
-                )?;
+                let e = self.eval(st, &free, f, rough, kick, want_jac, None)?;
                 let r = [0, 1, 2].map(|i| f[i] - (e.loads[i] - self.f0[i]));
-                let scale = [1.0, 1.0, 1.0 / self.contact.rho_m];
                 let rn = (0..3).map(|i| (r[i] * scale[i]).abs()).fold(0.0, f64::max);
                 it += 1;
                 if rn <= tol {
                     break e;
+                }
+                if single && it == 1 {
+                    if let Some((fl, mut el)) =
+                        self.solve_linearised(st, &free, &e, f, rough, kick, tol)?
+                    {
+                        f = fl;
+                        if iteration == FastsimIteration::Corrected {
+                            it += 1;
+                            break self.eval(st, &free, f, rough, kick, false, None)?;
+                        }
+                        el.state = e.state;
+                        break el;
+                    }
                 }
                 if it >= self.options.max_iterations || !rn.is_finite() {
                     return Err(Error::NoConvergence {

@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use num_complex::Complex64 as C;
 use wheelrail::Model;
 use wheelrail_time::creep::{FastsimForm, LawKind};
-use wheelrail_time::pass::{Pass, PassOptions};
+use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::{Profile, Ripple, Roughness};
 use wheelrail_time::vfit::RationalFit;
@@ -177,17 +177,25 @@ fn loss_of_contact_matches_an_independent_oscillator() {
 
 #[test]
 fn energy_balance_over_a_pass() {
-    energy_balance(LawKind::FullSlip { tabulated: true });
+    energy_balance(LawKind::FullSlip { tabulated: true }, false);
 }
 
 #[test]
 fn energy_balance_over_a_pass_with_fastsim() {
     // The same closure with transient FASTSIM (20 × 20, the default form of time_domain.md
     // §3.5 g): the identity of §4.3 holds for any law.
-    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 });
+    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 }, false);
 }
 
-fn energy_balance(law: LawKind) {
+#[test]
+fn energy_balance_over_a_pass_with_the_fast_fastsim_scheme() {
+    // The same with FASTSIM's fast scheme (`Merged`, one evaluation per step,
+    // time_domain.md §3.5 h): the forces used by the dynamics are those of the linearised
+    // law, so the closure holds as for any law.
+    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 }, true);
+}
+
+fn energy_balance(law: LawKind, fast: bool) {
     // 20 periods of the reference ripple at 600 Hz between fades, from rest to rest (the
     // run continues 0.25 s after the ripple; the fitted rail's slow poles still hold a
     // static deflection then, so F0·u(T) ≠ 0 and only f = F − F0 is compared with Parseval). drive + kick = friction + rail + ΔU_H to 1e-3
@@ -205,6 +213,16 @@ fn energy_balance(law: LawKind) {
             step_s: 1e-5,
             duration_s: 0.35,
             record_every: 1000,
+            fastsim_form: if fast {
+                FastsimForm::Merged
+            } else {
+                FastsimForm::default()
+            },
+            fastsim_iteration: if fast {
+                FastsimIteration::Corrected
+            } else {
+                FastsimIteration::Chord
+            },
             ..Default::default()
         },
     )
@@ -397,4 +415,71 @@ fn fastsim_forms_agree_on_the_broadband_pass() {
         assert!(h.slip_fraction.iter().any(|s| *s > 0.0));
         assert!((out.summary.mean_iterations - reference.summary.mean_iterations).abs() < 0.01);
     }
+}
+
+#[test]
+fn fast_fastsim_scheme_matches_the_reference_on_the_broadband_pass() {
+    // The benchmark's pass (broadband roughness 20–160 mm, continuous track, 10 µs step,
+    // FASTSIM 50 × 50; benches/pass.rs), 50 ms: the approximations of time_domain.md §3.5 h
+    // (`Merged`: one projection per rail step; the single evaluation per step of §4.1;
+    // both) against the reference (`Substeps`, the chord iteration to 1e-7 P0): P, Q_x,
+    // Q_y within 1e-3 P0, M_z within 1e-3 P0 × 10 mm, the slip fraction within one cell
+    // per strip (ny / the 50 × 50 grid's ≥ 2500 patch cells = 0.02).
+    let m = Model::reference();
+    let bands: Vec<(i32, f64)> = (-17..=-8).map(|n| (n, 0.0)).collect();
+    let rough = Roughness::from_spectrum(&bands, 4, 1, 66.0).unwrap();
+    let run = |form: FastsimForm, single: FastsimIteration| {
+        let pass = Pass::new(
+            &m,
+            fit(),
+            rough.clone(),
+            PassOptions {
+                law: LawKind::Fastsim { nx: 50, ny: 50 },
+                step_s: 1e-5,
+                duration_s: 0.05,
+                fastsim_form: form,
+                fastsim_iteration: single,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        pass.run(&mut go()).unwrap()
+    };
+    let reference = run(FastsimForm::Substeps, FastsimIteration::Chord);
+    let p0 = m.operating.load_n;
+    let b0 = 0.01;
+    let mut bad = false;
+    for (form, single) in [
+        (FastsimForm::Merged, FastsimIteration::Chord),
+        (FastsimForm::Flat, FastsimIteration::Linearised),
+        (FastsimForm::Flat, FastsimIteration::Corrected),
+        (FastsimForm::Merged, FastsimIteration::Corrected),
+    ] {
+        let out = run(form, single);
+        let (h, r) = (&out.history, &reference.history);
+        assert_eq!(h.p_n.len(), r.p_n.len());
+        let dev = |a: &[f64], b: &[f64]| {
+            a.iter()
+                .zip(b)
+                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        };
+        let d = [
+            dev(&h.p_n, &r.p_n) / p0,
+            dev(&h.qx_n, &r.qx_n) / p0,
+            dev(&h.qy_n, &r.qy_n) / p0,
+            dev(&h.mz_nm, &r.mz_nm) / (p0 * b0),
+        ];
+        let ds = dev(&h.slip_fraction, &r.slip_fraction);
+        eprintln!(
+            "{form:?}, {single:?}: largest deviations / P0 (P, Qx, Qy, Mz/b0) {d:?}; \
+             slip fraction {ds:.2e}; evaluations per step {:.3} (reference {:.3})",
+            out.summary.mean_iterations, reference.summary.mean_iterations
+        );
+        bad |= !(d.iter().all(|x| *x < 1e-3) && ds <= 50.0 / 2500.0);
+        if form == FastsimForm::Merged && single == FastsimIteration::Chord {
+            // the same numbers here: no path slips at an inner sub-step and not at the end
+            bad |= !d.iter().all(|x| *x < 1e-10);
+        }
+    }
+    assert!(!bad);
 }

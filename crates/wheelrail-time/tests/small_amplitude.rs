@@ -13,8 +13,8 @@ use wheelrail::case::{ContactModel, SinglePointCase};
 use wheelrail::coupling::single_point::Input;
 use wheelrail::params::{Damping, Linearisation, Transient};
 use wheelrail::Model;
-use wheelrail_time::creep::{Friction, LawKind};
-use wheelrail_time::pass::{Pass, PassOptions};
+use wheelrail_time::creep::{FastsimForm, Friction, LawKind};
+use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
 
@@ -35,6 +35,9 @@ struct Case {
     law: LawKind,
     friction: Option<Friction>,
     reference: ContactModel,
+    /// FASTSIM's fast scheme: `Merged` and the `Corrected` iteration (time_domain.md §3.5 h,
+    /// §4.1).
+    fast: bool,
 }
 
 fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
@@ -54,6 +57,16 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
         step_s: 1e-5,
         duration_s: 0.3,
         record_every: 1000,
+        fastsim_form: if c.fast {
+            FastsimForm::Merged
+        } else {
+            FastsimForm::default()
+        },
+        fastsim_iteration: if c.fast {
+            FastsimIteration::Corrected
+        } else {
+            FastsimIteration::Chord
+        },
         ..Default::default()
     };
     let pass = Pass::new(m, fit(), rough, opts).unwrap();
@@ -151,6 +164,7 @@ fn full_slip_matches_the_linear_loop() {
         law: LawKind::FullSlip { tabulated: true },
         friction: None,
         reference: ContactModel::HighSpin,
+        fast: false,
     };
     for f in [100.0, 400.0, 1000.0] {
         compare(&c, f, 0.01, 1.0);
@@ -173,6 +187,29 @@ fn kalker_lag_matches_the_tangent_low_spin_loop_with_lag() {
         },
         friction: None,
         reference: ContactModel::LowSpin,
+        fast: false,
+    };
+    for f in [100.0, 400.0, 1000.0] {
+        compare(&c, f, 0.01, 1.0);
+    }
+}
+
+#[test]
+fn fastsim_fast_scheme_matches_the_brush_transient_low_spin_loop() {
+    // The same case with FASTSIM's fast scheme (`Merged`, the `Corrected` iteration,
+    // time_domain.md §3.5 h, §4.1): 1 %, 1°.
+    let mut m = Model::reference();
+    m.operating.creepage_longitudinal = 0.0;
+    m.operating.creepage_lateral = 0.0;
+    m.operating.friction = 1000.0;
+    m.contact.linearisation = Linearisation::Tangent;
+    m.contact.transient = Transient::Brush;
+    let c = Case {
+        model: causal(m),
+        law: LawKind::Fastsim { nx: 30, ny: 30 },
+        friction: None,
+        reference: ContactModel::LowSpin,
+        fast: true,
     };
     for f in [100.0, 400.0, 1000.0] {
         compare(&c, f, 0.01, 1.0);
@@ -196,6 +233,7 @@ fn fastsim_matches_the_brush_transient_low_spin_loop() {
         law: LawKind::Fastsim { nx: 30, ny: 30 },
         friction: None,
         reference: ContactModel::LowSpin,
+        fast: false,
     };
     for f in [100.0, 400.0, 1000.0] {
         compare(&c, f, 0.01, 1.0);

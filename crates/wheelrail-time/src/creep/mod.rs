@@ -130,8 +130,9 @@ impl LawKind {
     }
 }
 
-/// How a FASTSIM step is computed (time_domain.md §3.5 f, g). All four evaluate the same
-/// scheme (§3.5 c) and agree to rounding (tested to 1e-12 relative); they differ in speed.
+/// How a FASTSIM step is computed (time_domain.md §3.5 f, g, h). The first four evaluate the
+/// same scheme (§3.5 c) and agree to rounding (tested to 1e-12 relative); they differ in
+/// speed. `Merged` approximates it (§3.5 h).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum FastsimForm {
     /// Every cell of every strip updated in place at every sub-step (§3.5 c): the
@@ -147,6 +148,11 @@ pub enum FastsimForm {
     Flat,
     /// As `Flat`, with the strips in parallel (rayon) (§3.5 g).
     Strips,
+    /// The m sub-steps of a rail step merged into one exact shift by m cells with the summed
+    /// path increment and one projection at the step's end (§3.5 h): m times fewer cell
+    /// updates. Not the same numbers: equal to `Substeps` in stick (to rounding), and within
+    /// the tolerances of §3.5 h in partial slip.
+    Merged,
 }
 
 /// The law names [`LawKind::from_name`] accepts.

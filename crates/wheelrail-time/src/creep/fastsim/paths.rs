@@ -10,6 +10,8 @@ use super::super::{CreepInput, CreepOutput, FastsimForm, Law};
 use super::{flexibilities, in_patch, FastsimState};
 use crate::error::Result;
 
+mod merged;
+
 /// The constants of one strip in one sub-step k (inputs at t_{k−1} "old", t_k "new";
 /// time_domain.md §3.5 c).
 #[derive(Debug, Clone, Copy, Default)]
@@ -247,10 +249,47 @@ fn strip<const FLAT: bool>(
     dst: (&mut [f64], &mut [f64]),
     scr: &mut Scratch,
 ) -> StripSums {
+    let (m, dx) = (sh.m, sh.dx);
+    let eta = strip_steps(sh, j, &mut scr.steps);
+    let steps = &scr.steps;
+    let xs = sh.xs;
+    let [trx, try_] = &mut scr.trial;
+    // Sub-steps: 1 reads the state, k writes bufs[2(k % 2)..], reads the other pair.
+    for k in 1..=m {
+        let (olo, ohi) = (steps[k - 1].lo, steps[k - 1].hi);
+        let [b0, b1, b2, b3] = &mut scr.bufs;
+        let (srck, dstk) = if k % 2 == 1 {
+            ((&b2[..], &b3[..]), (&mut b0[..], &mut b1[..]))
+        } else {
+            ((&b0[..], &b1[..]), (&mut b2[..], &mut b3[..]))
+        };
+        let srck = if k == 1 { src } else { srck };
+        sweep_strip::<FLAT>(
+            &steps[k],
+            olo,
+            ohi,
+            xs,
+            dx,
+            srck,
+            dstk,
+            (&mut trx[..], &mut try_[..]),
+            k == m,
+        );
+    }
+    let (fbx, fby) = if m % 2 == 1 {
+        (&scr.bufs[0], &scr.bufs[1])
+    } else {
+        (&scr.bufs[2], &scr.bufs[3])
+    };
+    strip_sums(sh, steps, eta, (fbx, fby), (trx, try_), dst)
+}
+
+/// The constants of strip j at the sub-steps k = 1 … m into `steps` (`steps[0]`: the patch
+/// at t_0 only) (time_domain.md §3.5 c); returns η_j.
+fn strip_steps(sh: &Shared, j: usize, steps: &mut [StripStep]) -> f64 {
     let (n, m, dx, ins) = (sh.n, sh.m, sh.dx, sh.ins);
     let eta = -1.0 + (2.0 * j as f64 + 1.0) / sh.ny as f64;
     let root = (1.0 - eta * eta).sqrt();
-    let steps = &mut scr.steps;
     // Patch at t_0 (the reference's "old" range of sub-step 1), then per sub-step.
     let (lo0, hi0) = in_patch(n, dx, ins[0].semi_axes_m[0] * root);
     steps[0].lo = lo0;
@@ -279,38 +318,25 @@ fn strip<const FLAT: bool>(
             hi,
         };
     }
+    eta
+}
+
+/// The sums of one strip over its final patch (time_domain.md §3.5 c, f) from the final
+/// tractions `fb` and trial tractions `tr`, and the final patch copied into `dst`.
+fn strip_sums(
+    sh: &Shared,
+    steps: &[StripStep],
+    eta: f64,
+    fb: (&[f64], &[f64]),
+    tr: (&[f64], &[f64]),
+    dst: (&mut [f64], &mut [f64]),
+) -> StripSums {
+    let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
     let yn = sh.bn * eta;
-    let xs = sh.xs;
-    let [trx, try_] = &mut scr.trial;
-    // Sub-steps: 1 reads the state, k writes bufs[2(k % 2)..], reads the other pair.
-    for k in 1..=m {
-        let (olo, ohi) = (steps[k - 1].lo, steps[k - 1].hi);
-        let [b0, b1, b2, b3] = &mut scr.bufs;
-        let (srck, dstk) = if k % 2 == 1 {
-            ((&b2[..], &b3[..]), (&mut b0[..], &mut b1[..]))
-        } else {
-            ((&b0[..], &b1[..]), (&mut b2[..], &mut b3[..]))
-        };
-        let srck = if k == 1 { src } else { srck };
-        sweep_strip::<FLAT>(
-            &steps[k],
-            olo,
-            ohi,
-            xs,
-            dx,
-            srck,
-            dstk,
-            (&mut trx[..], &mut try_[..]),
-            k == m,
-        );
-    }
+    let (fbx, fby) = fb;
+    let (trx, try_) = tr;
     let s = &steps[m];
     let (olo, ohi) = (steps[m - 1].lo, steps[m - 1].hi);
-    let (fbx, fby) = if m % 2 == 1 {
-        (&scr.bufs[0], &scr.bufs[1])
-    } else {
-        (&scr.bufs[2], &scr.bufs[3])
-    };
     let mut sums = StripSums::default();
     if s.lo > s.hi {
         return sums;
@@ -551,6 +577,14 @@ impl Law {
                 .zip(st.ty.chunks_mut(n))
                 .enumerate()
                 .map(|(j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), &mut scr))
+                .collect()
+        } else if form == FastsimForm::Merged {
+            let mut scr = Scratch::new(n, m);
+            st.tx
+                .chunks_mut(n)
+                .zip(st.ty.chunks_mut(n))
+                .enumerate()
+                .map(|(j, (tx, ty))| merged::strip_merged(&sh, j, src(j), (tx, ty), &mut scr))
                 .collect()
         } else if form == FastsimForm::Strips {
             st.tx

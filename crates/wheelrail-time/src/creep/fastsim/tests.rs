@@ -35,6 +35,11 @@ fn material_paths_equal_the_substep_reference() {
         (2, 12, 1e3, false, FastsimForm::Flat),
         (120, 20, 0.15, true, FastsimForm::Flat),
         (120, 20, 0.15, true, FastsimForm::Strips),
+        // `Merged` (§3.5 h) is the reference where nothing slips within a step: with one
+        // sub-step (m = 1), and in stick (μ = 1e9; m = 3 on 50 × 50, 2 on 7 × 9)
+        (2, 12, 1e3, false, FastsimForm::Merged),
+        (50, 50, 1e9, false, FastsimForm::Merged),
+        (7, 9, 1e9, false, FastsimForm::Merged),
     ] {
         let kind = LawKind::Fastsim { nx, ny };
         let friction = if falling {
