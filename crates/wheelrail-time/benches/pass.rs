@@ -26,8 +26,8 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     // FASTSIM in the forms of time_domain.md §3.5 g (the default `Flat`, and `Strips` in
     // parallel) and in the former one (§3.5 f), for a before/after in the same run;
-    // `fastsim_50x50_merged`: the merged step of §3.5 h; `_fast`: with the `Corrected`
-    // iteration of §4.1.
+    // `fastsim_50x50_merged`: the merged step of §3.5 h; `_corrected`: the default form
+    // with the `Corrected` iteration of §4.1.
     let fastsim = LawKind::Fastsim { nx: 50, ny: 50 };
     for (name, law, fastsim_form, single) in [
         (
@@ -49,9 +49,9 @@ fn bench(c: &mut Criterion) {
             FastsimIteration::Chord,
         ),
         (
-            "fastsim_50x50_fast",
+            "fastsim_50x50_corrected",
             fastsim,
-            FastsimForm::Merged,
+            FastsimForm::Flat,
             FastsimIteration::Corrected,
         ),
         (

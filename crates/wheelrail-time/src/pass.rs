@@ -493,6 +493,7 @@ impl Pass {
     /// Evaluate the contact at trial loads f (time_domain.md §4.1), with the law, or with
     /// the law linearised at the evaluation `lin` (the state then `LawState::None`: the
     /// state of `lin` is the step's).
+    #[allow(clippy::too_many_arguments)]
     fn eval(
         &self,
         st: &PassState,

@@ -149,9 +149,10 @@ pub enum FastsimForm {
     /// As `Flat`, with the strips in parallel (rayon) (§3.5 g).
     Strips,
     /// The m sub-steps of a rail step merged into one exact shift by m cells with the summed
-    /// path increment and one projection at the step's end (§3.5 h): m times fewer cell
-    /// updates. Not the same numbers: equal to `Substeps` in stick (to rounding), and within
-    /// the tolerances of §3.5 h in partial slip.
+    /// path increment and one projection at the step's end, the paths near the bound and at
+    /// the patch's edges by sub-steps (§3.5 h): fewer cell updates. Equal to `Substeps` (to
+    /// rounding) unless a path slips at an inner sub-step and ends below 0.9 of the bound
+    /// (measured: to 1e-12 on the benchmark's pass, §3.5 h).
     Merged,
 }
 

@@ -285,7 +285,9 @@ fn strip<const FLAT: bool>(
 }
 
 /// The constants of strip j at the sub-steps k = 1 … m into `steps` (`steps[0]`: the patch
-/// at t_0 only) (time_domain.md §3.5 c); returns η_j.
+/// at t_0 only) (time_domain.md §3.5 c); returns η_j. Inlined into the strip functions
+/// (as before the split).
+#[inline(always)]
 fn strip_steps(sh: &Shared, j: usize, steps: &mut [StripStep]) -> f64 {
     let (n, m, dx, ins) = (sh.n, sh.m, sh.dx, sh.ins);
     let eta = -1.0 + (2.0 * j as f64 + 1.0) / sh.ny as f64;
@@ -322,7 +324,9 @@ fn strip_steps(sh: &Shared, j: usize, steps: &mut [StripStep]) -> f64 {
 }
 
 /// The sums of one strip over its final patch (time_domain.md §3.5 c, f) from the final
-/// tractions `fb` and trial tractions `tr`, and the final patch copied into `dst`.
+/// tractions `fb` and trial tractions `tr`, and the final patch copied into `dst`. Inlined
+/// into the strip functions (as before the split).
+#[inline(always)]
 fn strip_sums(
     sh: &Shared,
     steps: &[StripStep],
