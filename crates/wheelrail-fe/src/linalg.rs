@@ -244,25 +244,31 @@ pub fn count_eigenvalues_below(k: &Mat<f64>, m: &Mat<f64>, lambda: f64) -> usize
 pub struct SubspaceOptions {
     /// Smallest subspace size q asked for; the rule q ≥ min(2p, p + 8) enlarges it (§5.5 step 2).
     pub min_subspace_size: usize,
-    /// τ_λ: relative eigenvalue change |Δλ|/(λ + σ) (§5.5 step 4). Default 1e-12.
-    pub eigenvalue_tol: f64,
-    /// τ_r: shift-invert residual ‖x − (λ + σ)(K + σM)⁻¹Mx‖_M of unit-modal-mass x (§5.5 step 4).
-    /// Default 1e-10.
+    /// τ_r: the shift-invert residual ρ_i/θ_i = ‖(λ_i + σ)(K + σM)⁻¹M x_i − x_i‖_M of a
+    /// unit-modal-mass Ritz vector x_i (§5.5 step 4). Default 1e-10.
     pub residual_tol: f64,
+    /// τ_f: the same residual ρ_i relative to θ_1 = ‖(K + σM)⁻¹M‖_M instead of θ_i, the round-off
+    /// floor of the iteration (§5.5 step 4): pair i is converged when ρ_i ≤ max(τ_r θ_i, τ_f θ_1).
+    /// Default 1e-13.
+    pub floor_tol: f64,
     /// Iterations per attempt before an error. Default 300.
     pub max_iterations: usize,
     /// Enlargements after a failed count check before an error (§5.5 step 5). Default 3.
     pub max_enlargements: usize,
+    /// The dense problem is solved instead when the subspace would have more than this fraction
+    /// of the DOF count (§5.5 step 8). Default 0.25.
+    pub dense_fraction: f64,
 }
 
 impl Default for SubspaceOptions {
     fn default() -> Self {
         Self {
             min_subspace_size: 0,
-            eigenvalue_tol: 1e-12,
             residual_tol: 1e-10,
+            floor_tol: 1e-13,
             max_iterations: 300,
             max_enlargements: 3,
+            dense_fraction: 0.25,
         }
     }
 }
@@ -276,14 +282,16 @@ pub struct LowModes {
     pub vectors: Mat<f64>,
     /// The Sturm count p (§5.5 step 1) = `values.len()`.
     pub sturm_count: usize,
-    /// Subspace size q of the last attempt.
+    /// Subspace size q of the last attempt (the DOF count if the dense problem was solved).
     pub subspace_size: usize,
     /// Iterations of all attempts.
     pub iterations: usize,
     /// Enlargements made (§5.5 step 5).
     pub enlargements: usize,
-    /// Largest shift-invert residual ‖x − (λ + σ)(K + σM)⁻¹Mx‖_M of the returned pairs, the
-    /// convergence measure (§5.5 step 4).
+    /// True if the dense problem was solved instead (§5.5 step 8).
+    pub dense: bool,
+    /// Largest shift-invert residual ‖x − (λ + σ)(K + σM)⁻¹Mx‖_M of the returned pairs,
+    /// recomputed from them (§5.5 step 4).
     pub max_residual: f64,
     /// Largest plain residual ‖Kx − λMx‖ / ‖(K + σM)x‖ of the returned pairs (§5.5 step 4).
     pub max_plain_residual: f64,
@@ -322,11 +330,99 @@ pub fn normalise_signs(x: &mut Mat<f64>) {
     }
 }
 
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn axpy(c: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi -= c * xi;
+    }
+}
+
+/// A column keeping less than this fraction of its M-norm after orthogonalisation against the
+/// earlier ones is numerically dependent (§5.5 step 3).
+const DEPENDENT: f64 = 1e-10;
+
+/// M-orthonormalise the columns of `x` in order, in place, by modified Gram–Schmidt in the M
+/// inner product ⟨u, v⟩ = uᵀMv, two passes ("twice is enough"), with `mx` = M x carried along
+/// by the same operations (section_fe.md §5.5 step 3). A numerically dependent column is
+/// replaced by a fresh pseudo-random vector (seed `*seed`, then incremented) and
+/// orthogonalised in turn.
+fn m_orthonormalise(m: &Mat<f64>, x: &mut Mat<f64>, mx: &mut Mat<f64>, seed: &mut u64) {
+    let (n, q) = (x.nrows(), x.ncols());
+    for j in 0..q {
+        for _attempt in 0..4 {
+            let before = dot(x.col_as_slice(j), mx.col_as_slice(j)).max(0.0).sqrt();
+            for _pass in 0..2 {
+                for i in 0..j {
+                    let c = dot(mx.col_as_slice(i), x.col_as_slice(j));
+                    let xi = x.col_as_slice(i).to_vec();
+                    axpy(c, &xi, x.col_as_slice_mut(j));
+                    let mxi = mx.col_as_slice(i).to_vec();
+                    axpy(c, &mxi, mx.col_as_slice_mut(j));
+                }
+            }
+            let after = dot(x.col_as_slice(j), mx.col_as_slice(j)).max(0.0).sqrt();
+            if after > DEPENDENT * before && after > 0.0 {
+                let s = 1.0 / after;
+                x.col_as_slice_mut(j).iter_mut().for_each(|v| *v *= s);
+                mx.col_as_slice_mut(j).iter_mut().for_each(|v| *v *= s);
+                break;
+            }
+            // Dependent: a fresh vector in its place (§5.5 step 3).
+            let fresh = pseudo_random_block(n, 1, *seed);
+            *seed += 1;
+            let mf = m * &fresh;
+            x.col_as_slice_mut(j).copy_from_slice(fresh.col_as_slice(0));
+            mx.col_as_slice_mut(j).copy_from_slice(mf.col_as_slice(0));
+        }
+    }
+}
+
+/// The largest shift-invert residual ‖(λ_i + σ)(K + σM)⁻¹M x_i − x_i‖_M and the largest plain
+/// residual ‖K x_i − λ_i M x_i‖ / ‖(K + σM) x_i‖ of unit-modal-mass pairs (§5.5 step 4).
+fn final_residuals(
+    k: &Mat<f64>,
+    m: &Mat<f64>,
+    sigma: f64,
+    llt: &faer::linalg::solvers::Llt<f64>,
+    vals: &[f64],
+    x: &Mat<f64>,
+) -> (f64, f64) {
+    let mx = m * x;
+    let mut y = mx.clone();
+    llt.solve_in_place(y.as_mut());
+    let kx = k * x;
+    let nc = vals.len();
+    // s_c = (λ_c + σ) y_c − x_c and its M-image.
+    let s = Mat::<f64>::from_fn(x.nrows(), nc, |i, c| {
+        (vals[c] + sigma) * y[(i, c)] - x[(i, c)]
+    });
+    let ms = m * &s;
+    let (mut si, mut plain) = (0.0f64, 0.0f64);
+    for (c, &lam) in vals.iter().enumerate() {
+        si = si.max(dot(s.col_as_slice(c), ms.col_as_slice(c)).max(0.0).sqrt());
+        let r = (0..x.nrows())
+            .map(|i| (kx[(i, c)] - lam * mx[(i, c)]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let d = (0..x.nrows())
+            .map(|i| (kx[(i, c)] + sigma * mx[(i, c)]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        plain = plain.max(r / d);
+    }
+    (si, plain)
+}
+
 /// The eigenpairs of K x = λ M x with λ < `lambda_max` (K, M symmetric, M positive definite,
-/// K + σM positive definite) by shift-invert block subspace iteration with Rayleigh–Ritz and a
-/// Sturm-sequence count check (section_fe.md §5.5; Bathe, *Finite Element Procedures* 1996 §11.6;
-/// Bathe & Wilson 1976 §10.3). `start` (n × q) replaces the pseudo-random start block of the
-/// first attempt (for tests).
+/// K + σM positive definite) by shift-invert block subspace iteration with an M-orthonormal
+/// basis, Rayleigh–Ritz as a standard symmetric q × q problem, and a Sturm-sequence count check
+/// (section_fe.md §5.5; Bathe, *Finite Element Procedures* 1996 §11.6; Bathe & Wilson 1976
+/// §10.3). When the subspace would exceed `dense_fraction` of the DOF count the dense problem
+/// ([`sym_gen_eig_shifted`]) is solved instead (§5.5 step 8). `start` (n × q) replaces the
+/// pseudo-random start block of the first attempt (for tests).
 ///
 /// Errors: [`FeError::NotPositiveDefinite`] if K + σM is not; [`FeError::SolverFailed`] if the
 /// iteration does not converge (with the largest residual) or the count check still fails after
@@ -342,32 +438,55 @@ pub fn sym_gen_eig_below(
 ) -> Result<LowModes> {
     let n = k.nrows();
     let p = count_eigenvalues_below(k, m, lambda_max);
-    let empty = |iterations| LowModes {
-        values: Vec::new(),
-        vectors: Mat::zeros(n, 0),
-        sturm_count: 0,
-        subspace_size: 0,
-        iterations,
-        enlargements: 0,
-        max_residual: 0.0,
-        max_plain_residual: 0.0,
-    };
     if p == 0 {
-        return Ok(empty(0));
+        return Ok(LowModes {
+            values: Vec::new(),
+            vectors: Mat::zeros(n, 0),
+            sturm_count: 0,
+            subspace_size: 0,
+            iterations: 0,
+            enlargements: 0,
+            dense: false,
+            max_residual: 0.0,
+            max_plain_residual: 0.0,
+        });
     }
     let ks = Mat::<f64>::from_fn(n, n, |i, j| k[(i, j)] + sigma * m[(i, j)]);
     let llt = ks
         .llt(Side::Lower)
         .map_err(|_| FeError::NotPositiveDefinite { what })?;
     let q0 = opts.min_subspace_size.max((2 * p).min(p + 8)).min(n);
+    let too_big = |q: usize| q as f64 > opts.dense_fraction * n as f64;
+    // §5.5 step 8: the dense problem, its p lowest pairs.
+    let dense = |iterations: usize, enlargements: usize| -> Result<LowModes> {
+        let (vals, vecs) = sym_gen_eig_shifted(k, m, sigma, what)?;
+        let mut vectors = Mat::<f64>::from_fn(n, p, |i, c| vecs[(i, c)]);
+        normalise_signs(&mut vectors);
+        let values = vals[..p].to_vec();
+        let (max_residual, max_plain_residual) =
+            final_residuals(k, m, sigma, &llt, &values, &vectors);
+        Ok(LowModes {
+            values,
+            vectors,
+            sturm_count: p,
+            subspace_size: n,
+            iterations,
+            enlargements,
+            dense: true,
+            max_residual,
+            max_plain_residual,
+        })
+    };
+    if start.is_none() && too_big(q0) {
+        return dense(0, 0);
+    }
     let mut x = match start {
         Some(s) => s.clone(),
         None => pseudo_random_block(n, q0, 1),
     };
-    let sym = |a: &Mat<f64>| {
-        let q = a.nrows();
-        Mat::<f64>::from_fn(q, q, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]))
-    };
+    let mut seed = 1000u64;
+    let mut mx = m * &x;
+    m_orthonormalise(m, &mut x, &mut mx, &mut seed);
     let mut iterations = 0;
     let mut found_below = 0;
     for attempt in 0..=opts.max_enlargements {
@@ -378,102 +497,121 @@ pub fn sym_gen_eig_below(
                 detail: format!("subspace of {q} vectors for {p} modes"),
             });
         }
-        let mut last = vec![f64::INFINITY; q];
-        let mut converged: Option<(Vec<f64>, f64)> = None;
         let mut worst = f64::INFINITY;
-        // The Ritz values of the current X once their change is below τ_λ.
-        let mut settled: Option<Vec<f64>> = None;
+        // The Ritz values θ (descending) and vectors of the converged basis.
+        let mut converged: Option<(Vec<f64>, Mat<f64>)> = None;
+        // The p lowest pairs converged in the last iteration (but not below λ_max), and the
+        // number of Ritz values below λ_max then.
+        let mut pairs_converged = false;
         for _ in 0..opts.max_iterations {
             iterations += 1;
-            // §5.5 step 3: Y = (K + σM)⁻¹ M X.
-            let mut y = m * &x;
+            // §5.5 step 3: Y = (K + σM)⁻¹ M X, X M-orthonormal.
+            let mut y = mx.clone();
             llt.solve_in_place(y.as_mut());
-            // §5.5 step 4: the shift-invert residual s = (λ + σ) y − x of the settled pairs,
-            // in the M-norm (x has unit modal mass).
-            if let Some(vals) = settled.take() {
-                worst = (0..p)
-                    .map(|c| {
-                        let sc = Mat::<f64>::from_fn(n, 1, |i, _| {
-                            (vals[c] + sigma) * y[(i, c)] - x[(i, c)]
-                        });
-                        let msc = m * &sc;
-                        (0..n)
-                            .map(|i| sc[(i, 0)] * msc[(i, 0)])
-                            .sum::<f64>()
-                            .max(0.0)
-                            .sqrt()
+            // Rayleigh–Ritz on span X: T = Xᵀ M Y (symmetric q × q, standard problem).
+            let t = mx.transpose() * &y;
+            let t = Mat::<f64>::from_fn(q, q, |i, j| 0.5 * (t[(i, j)] + t[(j, i)]));
+            let evd = t
+                .self_adjoint_eigen(Side::Lower)
+                .map_err(|e| FeError::SolverFailed {
+                    what,
+                    detail: format!("{e:?}"),
+                })?;
+            // θ descending (λ ascending).
+            let theta: Vec<f64> = (0..q).rev().map(|c| evd.S()[c]).collect();
+            let qm = Mat::<f64>::from_fn(q, q, |i, c| evd.U()[(i, q - 1 - c)]);
+            let my = m * &y;
+            let (xq, yq, mxq, myq) = (&x * &qm, &y * &qm, &mx * &qm, &my * &qm);
+            // §5.5 step 4: ρ_i = ‖Y q_i − θ_i X q_i‖_M.
+            let floor = opts.floor_tol * theta[0];
+            let mut all = true;
+            worst = 0.0;
+            for i in 0..p {
+                let r2: f64 = (0..n)
+                    .map(|d| {
+                        (yq[(d, i)] - theta[i] * xq[(d, i)])
+                            * (myq[(d, i)] - theta[i] * mxq[(d, i)])
                     })
-                    .fold(0.0, f64::max);
-                if worst <= opts.residual_tol {
-                    converged = Some((vals, worst));
-                    break;
-                }
+                    .sum();
+                let rho = r2.max(0.0).sqrt();
+                all &= rho <= (opts.residual_tol * theta[i]).max(floor);
+                worst = worst.max(rho / theta[i]);
             }
-            // Rayleigh–Ritz on span Y.
-            let kr = y.transpose() * (k * &y);
-            let mr = y.transpose() * (m * &y);
-            let (vals, qv) = sym_gen_eig_shifted(&sym(&kr), &sym(&mr), sigma, what)?;
-            x = &y * &qv;
-            let change = (0..p)
-                .map(|i| ((vals[i] - last[i]) / (vals[i] + sigma)).abs())
-                .fold(0.0, f64::max);
-            last.clone_from(&vals);
-            if change <= opts.eigenvalue_tol {
-                settled = Some(vals);
+            // After an enlargement the fresh vectors must bring the missed mode in: the p
+            // lowest pairs converged *and* below λ_max (§5.5 step 5).
+            if all && (attempt == 0 || 1.0 / theta[p - 1] - sigma < lambda_max) {
+                converged = Some((theta, xq));
+                break;
             }
+            pairs_converged = all;
+            if all {
+                found_below = (0..p)
+                    .filter(|&i| 1.0 / theta[i] - sigma < lambda_max)
+                    .count();
+            }
+            x = yq;
+            mx = myq;
+            m_orthonormalise(m, &mut x, &mut mx, &mut seed);
         }
-        let Some((vals, max_residual)) = converged else {
-            return Err(FeError::SolverFailed {
-                what,
-                detail: format!(
-                    "subspace iteration ({q} vectors, {p} modes below lambda_max = {lambda_max:e}) not converged after {} iterations: largest relative residual {worst:e}",
-                    opts.max_iterations
-                ),
-            });
-        };
         // §5.5 step 5: the p lowest Ritz values must all lie below λ_max.
-        found_below = vals.iter().filter(|&&v| v < lambda_max).count().min(p);
-        if vals[p - 1] < lambda_max {
-            let mut vectors = Mat::<f64>::from_fn(n, p, |i, c| x[(i, c)]);
-            normalise_signs(&mut vectors);
-            // The plain residual ‖Kx − λMx‖ / ‖(K + σM)x‖, reported (§5.5 step 4).
-            let (kx, mx) = (k * &vectors, m * &vectors);
-            let max_plain_residual = (0..p)
-                .map(|c| {
-                    let r = (0..n)
-                        .map(|i| (kx[(i, c)] - vals[c] * mx[(i, c)]).powi(2))
-                        .sum::<f64>()
-                        .sqrt();
-                    let d = (0..n)
-                        .map(|i| (kx[(i, c)] + sigma * mx[(i, c)]).powi(2))
-                        .sum::<f64>()
-                        .sqrt();
-                    r / d
+        let basis = match converged {
+            Some((theta, xq)) => {
+                let vals: Vec<f64> = theta
+                    .iter()
+                    .map(|&t| if t > 0.0 { 1.0 / t - sigma } else { f64::INFINITY })
+                    .collect();
+                if vals[p - 1] < lambda_max {
+                    let mut vectors = Mat::<f64>::from_fn(n, p, |i, c| xq[(i, c)]);
+                    normalise_signs(&mut vectors);
+                    let values = vals[..p].to_vec();
+                    let (max_residual, max_plain_residual) =
+                        final_residuals(k, m, sigma, &llt, &values, &vectors);
+                    return Ok(LowModes {
+                        values,
+                        vectors,
+                        sturm_count: p,
+                        subspace_size: q,
+                        iterations,
+                        enlargements: attempt,
+                        dense: false,
+                        max_residual,
+                        max_plain_residual,
+                    });
+                }
+                found_below = vals.iter().filter(|&&v| v < lambda_max).count().min(p);
+                xq
+            }
+            // An enlarged block whose p lowest pairs converged without the missed mode.
+            None if pairs_converged => x.clone(),
+            None => {
+                return Err(FeError::SolverFailed {
+                    what,
+                    detail: format!(
+                        "subspace iteration ({q} vectors, {p} modes below lambda_max = {lambda_max:e}) not converged after {} iterations: largest relative residual {worst:e}",
+                        opts.max_iterations
+                    ),
                 })
-                .fold(0.0, f64::max);
-            return Ok(LowModes {
-                values: vals[..p].to_vec(),
-                vectors,
-                sturm_count: p,
-                subspace_size: q,
-                iterations,
-                enlargements: attempt,
-                max_residual,
-                max_plain_residual,
-            });
-        }
+            }
+        };
         if attempt == opts.max_enlargements {
             break;
         }
-        // Enlarge: the converged block plus q0 fresh vectors of another seed.
+        // Enlarge: the converged block plus q0 fresh vectors of another seed (§5.5 step 5),
+        // or the dense problem if that is too large (step 8).
+        let q_new = (q + q0).min(n);
+        if too_big(q_new) {
+            return dense(iterations, attempt + 1);
+        }
         let fresh = pseudo_random_block(n, q0, 2 + attempt as u64);
-        x = Mat::<f64>::from_fn(n, (q + q0).min(n), |i, c| {
+        x = Mat::<f64>::from_fn(n, q_new, |i, c| {
             if c < q {
-                x[(i, c)]
+                basis[(i, c)]
             } else {
                 fresh[(i, c - q)]
             }
         });
+        mx = m * &x;
+        m_orthonormalise(m, &mut x, &mut mx, &mut seed);
     }
     Err(FeError::SolverFailed {
         what,

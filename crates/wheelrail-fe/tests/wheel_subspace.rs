@@ -10,7 +10,7 @@ use wheelrail_fe::mesh::GEOMETRY_TOL_M;
 use wheelrail_fe::rail::Material;
 use wheelrail_fe::wheel::axisymmetric::harmonic_matrices;
 use wheelrail_fe::wheel::{WheelEigensolver, WheelFe, WheelOptions, WheelProfile};
-use wheelrail_fe::FeError;
+use wheelrail_fe::{Block, FeError, Mesh};
 
 /// Coarse mesh of the tests (m).
 const H_COARSE_M: f64 = 0.06;
@@ -178,8 +178,9 @@ fn a_start_block_missing_a_mode_enlarges_itself_or_fails() {
     // Five eigenvalues 1, 4, 9, 16, 25 lie below 30. The start block has no component on the
     // first unit vector; with diagonal K, M the iteration keeps that component exactly zero, so
     // the first attempt converges to λ = 4 … and misses λ = 1 (section_fe.md §5.5 step 5).
-    let (k, m) = diagonal_problem(40);
-    let start = Mat::<f64>::from_fn(40, 10, |i, j| {
+    // 100 DOF: the enlarged block (20 vectors) stays below the dense switch (n/4, §5.5 step 8).
+    let (k, m) = diagonal_problem(100);
+    let start = Mat::<f64>::from_fn(100, 10, |i, j| {
         if i == 0 {
             0.0
         } else {
@@ -197,6 +198,7 @@ fn a_start_block_missing_a_mode_enlarges_itself_or_fails() {
     )
     .unwrap();
     assert_eq!(low.sturm_count, 5);
+    assert!(!low.dense);
     assert!(
         low.enlargements >= 1,
         "the missing mode must have been detected"
@@ -289,5 +291,82 @@ fn a_too_small_subspace_is_enlarged_and_too_few_iterations_are_an_error() {
             assert!(detail.contains("not converged"), "{detail}")
         }
         other => panic!("expected non-convergence, got {other:?}"),
+    }
+}
+
+/// The thin ring of section_fe.md §5.4 (R = 0.5 m, t = 10 mm, b = 30 mm, 2 × 4 elements, free).
+fn thin_ring_matrices(n: usize) -> (Mat<f64>, Mat<f64>) {
+    let (rr, t, b) = (0.5, 0.01, 0.03);
+    let mesh = Mesh::from_blocks(&[Block::straight(
+        [
+            [rr - t / 2.0, 0.0],
+            [rr + t / 2.0, 0.0],
+            [rr + t / 2.0, b],
+            [rr - t / 2.0, b],
+        ],
+        2,
+        4,
+        0,
+    )])
+    .unwrap();
+    harmonic_matrices(&mesh, &steel(), n)
+}
+
+#[test]
+fn the_thin_ring_converges_to_the_dense_eigenvalues_within_the_round_off_floor() {
+    // The graded case of section_fe.md §5.5 "Status" (before the M-orthonormal basis: not
+    // converged in 300 iterations for n = 2, the projection's Cholesky failed for n = 0 with its
+    // rigid-body modes). Up to 100 kHz, (λ_p + σ)/(λ_1 + σ) ≈ 1e8 for n = 0. Truth: the dense
+    // eigenvalues of the same shift-invert form (sym_gen_eig_shifted). Both paths compute μ = 1/(λ + σ) to an absolute ≈ ε μ_1 (§5.5 step 4), so
+    // they must agree to |μ_s − μ_d| ≤ 100 ε μ_1; the vectors' residuals as step 4 requires.
+    let lam_max = (2.0 * PI * 1e5f64).powi(2);
+    for n in 0..=4 {
+        let (k, m) = thin_ring_matrices(n);
+        let (vals, _) = sym_gen_eig_shifted(&k, &m, SIGMA, "dense").unwrap();
+        let opts = SubspaceOptions::default();
+        let low = sym_gen_eig_below(&k, &m, SIGMA, lam_max, &opts, None, "t").unwrap();
+        assert!(!low.dense, "n = {n}: q = {}", low.subspace_size);
+        let p = vals.iter().filter(|&&v| v < lam_max).count();
+        assert_eq!(low.values.len(), p, "n = {n}");
+        let mu1 = 1.0 / (vals[0] + SIGMA);
+        for (a, b) in low.values.iter().zip(&vals) {
+            let dmu = (1.0 / (a + SIGMA) - 1.0 / (b + SIGMA)).abs();
+            assert!(
+                dmu <= 100.0 * f64::EPSILON * mu1,
+                "n = {n}: {a} vs {b} ({:e} of mu_1)",
+                dmu / mu1
+            );
+        }
+        // Step 4's criterion, recomputed from the returned pairs: ρ_i/θ_i ≤ max(τ_r, τ_f θ_1/θ_i).
+        let floor = opts.floor_tol * (low.values[p - 1] + SIGMA) / (low.values[0] + SIGMA);
+        assert!(
+            low.max_residual <= 10.0 * opts.residual_tol.max(floor),
+            "n = {n}: {:e}",
+            low.max_residual
+        );
+    }
+}
+
+#[test]
+fn every_mode_kept_switches_to_the_dense_problem() {
+    // f_max = 1e9 Hz: p = every free DOF, so q > n/4 (section_fe.md §5.5 step 8); the result
+    // is the dense problem's (before: "not positive definite").
+    let (k, m) = free_matrices(2);
+    let low = sym_gen_eig_below(
+        &k,
+        &m,
+        SIGMA,
+        (2.0 * PI * 1e9f64).powi(2),
+        &SubspaceOptions::default(),
+        None,
+        "t",
+    )
+    .unwrap();
+    assert!(low.dense);
+    assert_eq!(low.values.len(), k.nrows());
+    let (vals, _) = sym_gen_eig_shifted(&k, &m, SIGMA, "dense").unwrap();
+    let mu1 = 1.0 / (vals[0] + SIGMA);
+    for (a, b) in low.values.iter().zip(&vals) {
+        assert!((1.0 / (a + SIGMA) - 1.0 / (b + SIGMA)).abs() <= 100.0 * f64::EPSILON * mu1);
     }
 }

@@ -158,18 +158,42 @@ pub fn harmonic_modes_and_residual_with(
     let (vals, mut vecs) = match solver {
         WheelEigensolver::Dense => sym_gen_eig_shifted(&kf, &mf, sigma, "wheel mass matrix")?,
         WheelEigensolver::Subspace => {
-            // section_fe.md §5.5: the modes with λ < λ_max = (2π f_max)².
+            // section_fe.md §5.5: the modes with λ < λ_max = (2π f_max)². For n = 0 the U_θ
+            // DOFs decouple exactly from (U_r, U_a) (§5.1: no strain couples them, M is
+            // diagonal in the components), so the two families are solved apart (step 9).
             let lambda_max = (2.0 * std::f64::consts::PI * f_max_hz).powi(2);
-            let low = sym_gen_eig_below(
-                &kf,
-                &mf,
-                sigma,
-                lambda_max,
-                &SubspaceOptions::default(),
-                None,
-                "wheel modes (subspace iteration)",
-            )?;
-            (low.values, low.vectors)
+            let groups: Vec<Vec<usize>> = if n == 0 {
+                let (theta, ra): (Vec<usize>, Vec<usize>) =
+                    (0..nf).partition(|&i| free[i] % 3 == 1);
+                [ra, theta].into_iter().filter(|g| !g.is_empty()).collect()
+            } else {
+                vec![(0..nf).collect()]
+            };
+            let mut pairs: Vec<(f64, Vec<f64>)> = Vec::new();
+            for g in &groups {
+                let ng = g.len();
+                let kg = Mat::<f64>::from_fn(ng, ng, |i, j| kf[(g[i], g[j])]);
+                let mg = Mat::<f64>::from_fn(ng, ng, |i, j| mf[(g[i], g[j])]);
+                let low = sym_gen_eig_below(
+                    &kg,
+                    &mg,
+                    sigma,
+                    lambda_max,
+                    &SubspaceOptions::default(),
+                    None,
+                    "wheel modes (subspace iteration)",
+                )?;
+                for (c, &v) in low.values.iter().enumerate() {
+                    let mut x = vec![0.0; nf];
+                    for (i, &gi) in g.iter().enumerate() {
+                        x[gi] = low.vectors[(i, c)];
+                    }
+                    pairs.push((v, x));
+                }
+            }
+            pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let vecs = Mat::<f64>::from_fn(nf, pairs.len(), |i, c| pairs[c].1[i]);
+            (pairs.iter().map(|p| p.0).collect(), vecs)
         }
     };
     let mut freqs = Vec::new();
