@@ -27,11 +27,10 @@ pub enum HubCondition {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum WheelEigensolver {
     /// Shift-invert block subspace iteration for the modes below f_max with a Sturm-sequence
-    /// count check (§5.5). Opt-in: it does not yet converge for every mesh (§5.5, "Status").
+    /// count check (§5.5). Default.
+    #[default]
     Subspace,
     /// The dense symmetric generalised eigenproblem with all eigenvectors (§5.2): the reference.
-    /// Default.
-    #[default]
     Dense,
 }
 
@@ -57,9 +56,9 @@ pub struct WheelOptions {
     /// Add the residual static flexibility of the modes above f_max in each harmonic n ≤ n_max
     /// (section_fe.md §5.3). Default true; requires the clamped bore (ignored for a free wheel).
     pub static_residual: bool,
-    /// Eigensolver (section_fe.md §5.5). Default [`WheelEigensolver::Dense`]; where the subspace
-    /// iteration converges both give the same modes to round-off (it returns an error, never
-    /// other modes, where it does not), so it is not part of the fingerprint.
+    /// Eigensolver (section_fe.md §5.5). Default [`WheelEigensolver::Subspace`]; both give the
+    /// same modes to round-off (the subspace iteration returns an error, never other modes,
+    /// where it does not converge), so it is not part of the fingerprint.
     pub eigensolver: WheelEigensolver,
 }
 
@@ -74,7 +73,7 @@ impl Default for WheelOptions {
             patch_half_width_m: 0.008,
             patch_half_length_m: 0.005,
             static_residual: true,
-            eigensolver: WheelEigensolver::Dense,
+            eigensolver: WheelEigensolver::Subspace,
         }
     }
 }
