@@ -69,11 +69,19 @@ fn main() -> Result<(), wheelrail_fe::FeError> {
     println!("dense {td:.2?}, subspace {ts:.2?}");
     assert_eq!(d.modes().len(), s.modes().len(), "mode count");
     let (mut df, mut dc) = (0.0f64, 0.0f64);
+    let norm = |c: &[f64; 3]| c.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let psi_max = d
+        .modes()
+        .iter()
+        .map(|m| norm(&m.contact))
+        .fold(0.0, f64::max);
     for (a, b) in s.modes().iter().zip(d.modes()) {
         assert_eq!(a.n, b.n);
         df = df.max((a.freq_hz / b.freq_hz - 1.0).abs());
-        let nb = b.contact.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if nb > 0.0 {
+        // Relative to the mode's own |ψ|, at least 1e-6 of the largest (the n = 0 torsional
+        // modes have ψ = 0 by symmetry), as tests/wheel_subspace.rs.
+        let nb = norm(&b.contact).max(1e-6 * psi_max);
+        {
             let e = (0..3)
                 .map(|i| (a.contact[i] - b.contact[i]).powi(2))
                 .sum::<f64>()
@@ -88,10 +96,26 @@ fn main() -> Result<(), wheelrail_fe::FeError> {
         }
     }
     let mut dr = 0.0f64;
-    for (ra, rb) in s.static_residual().iter().zip(d.static_residual()) {
+    // R_n is a difference (section_fe.md §5.3): relative to its terms, |R_n| + Σ_m |ψ_i ψ_j|/ω_m²
+    // of the dense modes of harmonic n, as tests/wheel_subspace.rs.
+    for (n, (ra, rb)) in s
+        .static_residual()
+        .iter()
+        .zip(d.static_residual())
+        .enumerate()
+    {
         for i in 0..3 {
             for j in 0..3 {
-                let scale = rb[i][i].abs().max(rb[j][j].abs());
+                let scale = d
+                    .modes()
+                    .iter()
+                    .filter(|m| m.n == n)
+                    .map(|m| {
+                        (m.contact[i] * m.contact[j]).abs()
+                            / (2.0 * std::f64::consts::PI * m.freq_hz).powi(2)
+                    })
+                    .sum::<f64>()
+                    + rb[i][j].abs();
                 if scale > 0.0 {
                     dr = dr.max((ra[i][j] - rb[i][j]).abs() / scale);
                 }
