@@ -46,27 +46,44 @@ pub fn clist(zs: &[Complex64]) -> serde_json::Value {
 /// Refuse a JSON value holding a non-finite number (serde_json writes those as `null`):
 /// never a silent NaN in an output. The error names the JSON path, e.g. `.response.w_w[3]`.
 pub fn check_finite(v: &serde_json::Value) -> Result<()> {
-    fn walk(v: &serde_json::Value, path: &str) -> Result<()> {
+    /// One step of a JSON path, innermost first in the list `null_at` returns.
+    enum Step<'a> {
+        Index(usize),
+        Key(&'a str),
+    }
+    /// The path of the first `null` (innermost step first), or `None`: no string is
+    /// built while the walk finds nothing (this check runs over every number of an output).
+    fn null_at(v: &serde_json::Value) -> Option<Vec<Step<'_>>> {
         match v {
-            serde_json::Value::Null => Err(Error::NonFinite {
-                at: path.to_string(),
+            serde_json::Value::Null => Some(Vec::new()),
+            serde_json::Value::Array(a) => a.iter().enumerate().find_map(|(i, x)| {
+                null_at(x).map(|mut p| {
+                    p.push(Step::Index(i));
+                    p
+                })
             }),
-            serde_json::Value::Array(a) => {
-                for (i, x) in a.iter().enumerate() {
-                    walk(x, &format!("{path}[{i}]"))?;
-                }
-                Ok(())
-            }
-            serde_json::Value::Object(m) => {
-                for (k, x) in m {
-                    walk(x, &format!("{path}.{k}"))?;
-                }
-                Ok(())
-            }
-            _ => Ok(()),
+            serde_json::Value::Object(m) => m.iter().find_map(|(k, x)| {
+                null_at(x).map(|mut p| {
+                    p.push(Step::Key(k));
+                    p
+                })
+            }),
+            _ => None,
         }
     }
-    walk(v, "")
+    match null_at(v) {
+        None => Ok(()),
+        Some(steps) => Err(Error::NonFinite {
+            at: steps
+                .iter()
+                .rev()
+                .map(|s| match s {
+                    Step::Index(i) => format!("[{i}]"),
+                    Step::Key(k) => format!(".{k}"),
+                })
+                .collect(),
+        }),
+    }
 }
 
 /// Compact JSON text of an output (no whitespace; the same keys and numbers as
@@ -85,4 +102,22 @@ pub fn json_string(v: &serde_json::Value) -> Result<String> {
     serde_json::to_string_pretty(v).map_err(|e| Error::NonFinite {
         at: format!("(serialisation: {e})"),
     })
+}
+
+#[cfg(test)]
+mod finite_tests {
+    use super::*;
+
+    /// A NaN is refused with the JSON path of the first one; finite outputs pass.
+    #[test]
+    fn check_finite_names_the_path_of_the_first_nan() {
+        let v = json!({"a": [1.0, {"b": [2.0, f64::NAN, f64::INFINITY]}], "c": 3.0});
+        match check_finite(&v) {
+            Err(Error::NonFinite { at }) => assert_eq!(at, ".a[1].b[1]"),
+            other => panic!("expected NonFinite, got {other:?}"),
+        }
+        assert!(check_finite(&json!({"a": [1.0, [2.0]], "s": "x", "n": null})).is_err());
+        assert!(check_finite(&json!({"a": [1.0, [2.0]], "s": "x", "t": true})).is_ok());
+        assert!(json_compact(&json!([1.5, {"k": "v"}])).is_ok_and(|t| t == r#"[1.5,{"k":"v"}]"#));
+    }
 }

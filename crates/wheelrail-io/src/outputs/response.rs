@@ -83,9 +83,32 @@ impl ResponseSet {
 /// The header line of `response --csv`, with its newline.
 pub const CSV_HEADER: &str = "frequency_hz,input,quantity,re,im,magnitude,phase_deg\n";
 
-fn push_all(s: &mut Series, r: &Response, wheel: bool) {
-    for (k, v) in quantity::values_with_wheel(r, wheel) {
-        s.entry(k).or_default().push(v);
+/// Quantity columns in the order of [`quantity::values_with_wheel`], filled frequency by
+/// frequency and turned into a [`Series`] at the end (one map insertion per quantity, not
+/// one map search per value).
+#[derive(Default)]
+struct Columns(Vec<(&'static str, Vec<Complex64>)>);
+
+impl Columns {
+    fn push_all(&mut self, r: &Response, wheel: bool) {
+        for (i, (k, v)) in quantity::values_with_wheel(r, wheel)
+            .into_iter()
+            .enumerate()
+        {
+            match self.0.get_mut(i) {
+                Some((name, col)) if *name == k => col.push(v),
+                // every frequency lists the same quantities in the same order; should one
+                // not, its values still land in their own column
+                _ => match self.0.iter_mut().find(|(name, _)| *name == k) {
+                    Some((_, col)) => col.push(v),
+                    None => self.0.push((k, vec![v])),
+                },
+            }
+        }
+    }
+
+    fn into_series(self) -> Series {
+        self.0.into_iter().collect()
     }
 }
 
@@ -136,17 +159,17 @@ pub fn compute(model: &Model, which: ContactModel, freqs: &[f64]) -> Result<Resp
     let rail = RailTrack::new(model)?;
     let case = Case::new(model, which)?;
     let wheel = !model.wheel_model.is_fixed();
-    let mut d = Series::new();
-    let mut r = Series::new();
+    let mut d = Columns::default();
+    let mut r = Columns::default();
     for [rd, rr] in case.sweep_rail(&rail, freqs)? {
-        push_all(&mut d, &rd, wheel);
-        push_all(&mut r, &rr, wheel);
+        d.push_all(&rd, wheel);
+        r.push_all(&rr, wheel);
     }
     Ok(ResponseSet {
         which,
         freqs: freqs.to_vec(),
-        displacement: d,
-        rotation: r,
+        displacement: d.into_series(),
+        rotation: r.into_series(),
         steady: steady_json(&case),
         wheel,
     })
