@@ -234,8 +234,8 @@
 
   function changed(what) {
     const t0 = performance.now();
+    schedule("fig2", t0); // first: the request leaves before the URL and the map are touched
     writeUrl();
-    schedule("fig2", t0);
     const mk = mapKey();
     if (mk !== jobs.map.key) schedule("map", t0); else drawMap(); // K alone moves the marker
   }
@@ -255,7 +255,7 @@
       drawFig2(resp);
       await Promise.resolve(); // uPlot commits its redraw in a microtask
       const t1 = performance.now();
-      W.timings.fig2.push({ total_ms: t1 - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: resp.frequency_hz.length });
+      W.timings.fig2.push({ total_ms: t1 - t0, wait_ms: tf - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: resp.frequency_hz.length });
       W.ready.fig2 = true;
       $("status").textContent = "response redrawn in " + (t1 - t0).toFixed(1) + " ms (" + resp.frequency_hz.length + " frequencies)";
       post("deck-toml", { set: req.set }).then((d) => { $("deck-toml").textContent = d.toml; W.toml = d.toml; }, () => {});
