@@ -4,6 +4,7 @@
 //! A test file that is not declared here (or as its own `[[test]]` in Cargo.toml) is not
 //! compiled: `wheelrail`'s `tests/architecture.rs` checks that none is left out.
 
+mod common;
 mod local;
 mod mesh_and_errors;
 mod rail;

@@ -1,35 +1,18 @@
 //! Wheel FE: thin ring, clamped plate, convergence, receptance passivity (section_fe.md §5).
 
-use wheelrail_fe::rail::Material;
 use wheelrail_fe::wheel::axisymmetric::harmonic_modes;
 use wheelrail_fe::wheel::{ModeFamily, WheelFe, WheelOptions, WheelProfile};
 use wheelrail_fe::{Block, Mesh};
 
-fn steel() -> Material {
-    Material {
-        loss_factor: 0.0,
-        ..Material::rail_steel()
-    }
-}
+use crate::common::{coach_wheel, steel, thin_ring_mesh, THIN_RING_M};
 
 #[test]
 fn thin_ring_in_plane_modes() {
     // Ring R = 0.5 m, radial depth t = 10 mm, axial width b = 30 mm (in-plane modes lowest).
     // ω_n² = EI/(ρAR⁴) n²(n² − 1)²/(n² + 1), I = b t³/12 (Blevins Table 9-1); n = 0 breathing
     // ω = √(E/ρ)/R. Tolerance 1 % (t/R = 0.02: thin-ring theory error ≈ (t/R)²).
-    let (rr, t, b) = (0.5, 0.01, 0.03);
-    let mesh = Mesh::from_blocks(&[Block::straight(
-        [
-            [rr - t / 2.0, 0.0],
-            [rr + t / 2.0, 0.0],
-            [rr + t / 2.0, b],
-            [rr - t / 2.0, b],
-        ],
-        2,
-        4,
-        0,
-    )])
-    .unwrap();
+    let (rr, t, b) = THIN_RING_M;
+    let mesh = thin_ring_mesh();
     let m = steel();
     let (e, rho) = (m.youngs_modulus_pa, m.density_kg_m3);
     let tau = 2.0 * std::f64::consts::PI;
@@ -105,18 +88,13 @@ fn clamped_circular_plate() {
 }
 
 fn coach(n_max: usize, f_max_hz: f64, static_residual: bool, loss_factor: f64) -> WheelFe {
-    WheelFe::new(
-        WheelProfile::coach_920(),
-        steel(),
-        WheelOptions {
-            n_max,
-            f_max_hz,
-            static_residual,
-            loss_factor,
-            ..Default::default()
-        },
-    )
-    .unwrap()
+    coach_wheel(WheelOptions {
+        n_max,
+        f_max_hz,
+        static_residual,
+        loss_factor,
+        ..Default::default()
+    })
 }
 
 #[test]

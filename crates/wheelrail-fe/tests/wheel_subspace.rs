@@ -7,35 +7,22 @@ use wheelrail_fe::linalg::{
     SubspaceOptions,
 };
 use wheelrail_fe::mesh::GEOMETRY_TOL_M;
-use wheelrail_fe::rail::Material;
 use wheelrail_fe::wheel::axisymmetric::harmonic_matrices;
 use wheelrail_fe::wheel::{WheelEigensolver, WheelFe, WheelOptions, WheelProfile};
-use wheelrail_fe::{Block, FeError, Mesh};
+use wheelrail_fe::FeError;
+
+use crate::common::{coach_wheel, steel, thin_ring_mesh};
 
 /// Coarse mesh of the tests (m).
 const H_COARSE_M: f64 = 0.06;
 const SIGMA: f64 = 3947.841760435743; // (2π · 10 Hz)², the shift of both paths
 
-fn steel() -> Material {
-    Material {
-        youngs_modulus_pa: 2.07e11,
-        poisson_ratio: 0.3,
-        density_kg_m3: 7850.0,
-        loss_factor: 0.0,
-    }
-}
-
 fn wheel(solver: WheelEigensolver) -> WheelFe {
-    WheelFe::new(
-        WheelProfile::coach_920(),
-        steel(),
-        WheelOptions {
-            h_m: H_COARSE_M,
-            eigensolver: solver,
-            ..Default::default()
-        },
-    )
-    .unwrap()
+    coach_wheel(WheelOptions {
+        h_m: H_COARSE_M,
+        eigensolver: solver,
+        ..Default::default()
+    })
 }
 
 /// The clamped-bore free-DOF K, M of harmonic n on the coarse mesh.
@@ -296,20 +283,7 @@ fn a_too_small_subspace_is_enlarged_and_too_few_iterations_are_an_error() {
 
 /// The thin ring of section_fe.md §5.4 (R = 0.5 m, t = 10 mm, b = 30 mm, 2 × 4 elements, free).
 fn thin_ring_matrices(n: usize) -> (Mat<f64>, Mat<f64>) {
-    let (rr, t, b) = (0.5, 0.01, 0.03);
-    let mesh = Mesh::from_blocks(&[Block::straight(
-        [
-            [rr - t / 2.0, 0.0],
-            [rr + t / 2.0, 0.0],
-            [rr + t / 2.0, b],
-            [rr - t / 2.0, b],
-        ],
-        2,
-        4,
-        0,
-    )])
-    .unwrap();
-    harmonic_matrices(&mesh, &steel(), n)
+    harmonic_matrices(&thin_ring_mesh(), &steel(), n)
 }
 
 #[test]

@@ -3,11 +3,9 @@
 //! axis written as it was before lists existed, so that the manifests of existing grid
 //! sweeps still load and resume with unchanged fingerprints.
 
-mod util;
-
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use util::{opts, plan_2d, read, synthetic, TempDir};
+use crate::util::{opts, plan_2d, read, synthetic, TempDir};
 use wheelrail_io::sweep::{
     self, fingerprint_of, merge_dir, run, FrequencyAxis, Manifest, SweepError, SweepPlan, Vary,
 };

@@ -3,12 +3,10 @@
 //! might and checks that the edit is detected, that the message says what differs, and
 //! that a re-run with `force` recovers without recomputing the chunks.
 
-mod util;
-
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use util::{opts, plan_2d, read, synthetic, TempDir};
+use crate::util::{opts, plan_2d, read, synthetic, TempDir};
 use wheelrail_io::sweep::{
     self, merge, merge_dir, run, thread_count, Manifest, RunOptions, SweepError, SweepPlan, Vary,
     MAX_CASES, MAX_CASES_UNCONFIRMED, MAX_THREADS_PER_CORE,
@@ -261,7 +259,7 @@ fn threads_are_capped_per_core() {
 
 #[test]
 fn huge_sweeps_state_their_size_and_need_confirmation() {
-    let axis = util::axis();
+    let axis = crate::util::axis();
     let big = SweepPlan::new(
         "synthetic",
         vec![],
@@ -293,7 +291,7 @@ fn huge_sweeps_state_their_size_and_need_confirmation() {
             Vary::parse("contact.conformity=2:100:2000").expect("vary"),
             Vary::parse("contact.friction=0.1:0.5:1000").expect("vary"),
         ],
-        util::axis(),
+        crate::util::axis(),
         16,
     )
     .expect("plan");

@@ -9,11 +9,13 @@
 //! |---|---|---|
 //! | [`vfit`] | vector fitting with common poles | §2.2 |
 //! | [`rail`] | fitted rail receptance, passivity, exact FOH step | §2 |
+//! | [`fft`] | the forward DFT behind one non-generic function (spectra, wear) | §5.1, §8 |
 //! | [`roughness`], [`roughness_file`] | ripple, profile, spectrum; the `[roughness]` files | §5 |
 //! | [`moving`] | the discrete track: moving modal Green's function | moving_green.md |
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod fft;
 mod lstsq;
 pub mod rail;
 pub mod vfit;

@@ -344,7 +344,7 @@ mod tests {
     /// the band) returns the input levels within 0.1 dB (time_domain.md §5.1).
     #[test]
     fn spectrum_returns_its_levels() {
-        use rustfft::{num_complex::Complex, FftPlanner};
+        use num_complex::Complex;
         let levels = [(-15, -5.0), (-13, 0.0), (-12, 3.0), (-10, -2.0)];
         let r = Roughness::from_spectrum(&levels, 4, 11, 0.0).unwrap();
         let (dx, n) = (1e-3, 1 << 17); // 131 m window
@@ -356,7 +356,7 @@ mod tests {
             let w = 0.5 - 0.5 * (2.0 * PI * i as f64 / n as f64).cos();
             *z *= w;
         }
-        FftPlanner::new().plan_fft_forward(n).process(&mut buf);
+        crate::fft::forward(&mut buf);
         let len = n as f64 * dx;
         for &(b, level) in &levels {
             let lc = 10f64.powf(b as f64 / 10.0);

@@ -514,10 +514,8 @@ fn remove_mean(v: &mut [f64]) {
 /// (k = 0 … N/2; A_k = 2 X_k/N for 0 < k < N/2).
 pub fn fourier(x: &[f64]) -> Vec<C> {
     let n = x.len();
-    let mut planner = rustfft::FftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(n);
     let mut b: Vec<C> = x.iter().map(|&v| C::new(v, 0.0)).collect();
-    fft.process(&mut b);
+    crate::fft::forward(&mut b);
     (0..=n / 2)
         .map(|k| {
             let f = if k == 0 || 2 * k == n { 1.0 } else { 2.0 };

@@ -2,7 +2,6 @@
 //! core's Floquet receptance, the fit error over the band and the bay, sleeper passing and the
 //! energy balance of a pass, and the moving stepper against its closed form.
 use std::f64::consts::PI;
-use std::ops::ControlFlow;
 use std::sync::OnceLock;
 
 use num_complex::Complex64 as C;
@@ -27,9 +26,7 @@ fn fit() -> &'static RailFit {
     F.get_or_init(|| RailFit::new(&discrete_causal(0.6), RailFitOptions::default()).unwrap())
 }
 
-fn go() -> impl FnMut(f64) -> ControlFlow<()> {
-    |_| ControlFlow::Continue(())
-}
+use crate::common::go;
 
 #[test]
 fn fit_error_over_the_band_and_the_bay() {

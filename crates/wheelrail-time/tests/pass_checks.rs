@@ -1,26 +1,19 @@
 //! Convergence with the step, loss of contact against an independent integration, energy
 //! balance, bad input (time_domain.md §4, §5).
 use std::f64::consts::PI;
-use std::ops::ControlFlow;
-use std::sync::OnceLock;
 
 use num_complex::Complex64 as C;
 use wheelrail::Model;
 use wheelrail_time::creep::{FastsimForm, LawKind};
 use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
-use wheelrail_time::rail::{RailFit, RailFitOptions};
+use wheelrail_time::rail::RailFit;
 use wheelrail_time::roughness::{Profile, Ripple, Roughness};
 use wheelrail_time::vfit::RationalFit;
 use wheelrail_time::Error;
 
-fn fit() -> &'static RailFit {
-    static F: OnceLock<RailFit> = OnceLock::new();
-    F.get_or_init(|| RailFit::new(&Model::reference(), RailFitOptions::default()).unwrap())
-}
+use crate::common::reference_fit as fit;
 
-fn go() -> impl FnMut(f64) -> ControlFlow<()> {
-    |_| ControlFlow::Continue(())
-}
+use crate::common::{fastsim_scheme, go};
 
 fn ripple(delta: f64, psi: f64, lambda: f64, periods: Option<f64>) -> Roughness {
     Roughness::Ripple(Ripple {
@@ -213,16 +206,8 @@ fn energy_balance(law: LawKind, fast: bool) {
             step_s: 1e-5,
             duration_s: 0.35,
             record_every: 1000,
-            fastsim_form: if fast {
-                FastsimForm::Merged
-            } else {
-                FastsimForm::default()
-            },
-            fastsim_iteration: if fast {
-                FastsimIteration::Corrected
-            } else {
-                FastsimIteration::Chord
-            },
+            fastsim_form: fastsim_scheme(fast).0,
+            fastsim_iteration: fastsim_scheme(fast).1,
             ..Default::default()
         },
     )
@@ -241,13 +226,11 @@ fn energy_balance(law: LawKind, fast: bool) {
     let loads = out.rail_load_history.unwrap();
     let h = pass.step().0;
     let n = loads.len().next_power_of_two() * 2;
-    let mut planner = rustfft::FftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(n);
     let mut spec: Vec<Vec<C>> = (0..3)
         .map(|i| {
             let mut b: Vec<C> = loads.iter().map(|f| C::new(f[i], 0.0)).collect();
             b.resize(n, C::new(0.0, 0.0));
-            fft.process(&mut b);
+            wheelrail_time::fft::forward(&mut b);
             b
         })
         .collect();

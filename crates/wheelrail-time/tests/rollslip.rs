@@ -1,17 +1,12 @@
 //! Roll–slip (time_domain.md §7): with constant μ the perturbation decays (Part 2's linear
 //! stability conclusion, here nonlinearly): σ = −31 1/s measured; the falling-friction
 //! case (μ_s 0.6 → μ_k 0.3 over 0.05 m/s) decays too (σ = −35 1/s, time_domain.md §9).
-use std::sync::OnceLock;
 
 use wheelrail::Model;
 use wheelrail_time::creep::{Friction, LawKind};
-use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::rollslip::{roll_slip, RollSlipOptions};
 
-fn fit() -> &'static RailFit {
-    static F: OnceLock<RailFit> = OnceLock::new();
-    F.get_or_init(|| RailFit::new(&Model::reference(), RailFitOptions::default()).unwrap())
-}
+use crate::common::reference_fit as fit;
 
 #[test]
 fn constant_friction_decays_and_falling_friction_is_finite() {

@@ -6,29 +6,17 @@
 //! harmonics against the *hysteretic* deck's loop are the model difference (time_domain.md
 //! §2.3), reported and bounded separately.
 use std::ops::ControlFlow;
-use std::sync::OnceLock;
 
 use num_complex::Complex64 as C;
 use wheelrail::case::{ContactModel, SinglePointCase};
 use wheelrail::coupling::single_point::Input;
 use wheelrail::params::{Damping, Linearisation, Transient};
 use wheelrail::Model;
-use wheelrail_time::creep::{FastsimForm, Friction, LawKind};
-use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
-use wheelrail_time::rail::{RailFit, RailFitOptions};
+use wheelrail_time::creep::{Friction, LawKind};
+use wheelrail_time::pass::{Pass, PassOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
 
-/// The reference deck with `support.damping = "causal"`.
-fn causal(mut m: Model) -> Model {
-    m.support.damping = Damping::Causal;
-    m
-}
-
-/// The rail fit of the causal reference track (the contact settings do not enter it).
-fn fit() -> &'static RailFit {
-    static F: OnceLock<RailFit> = OnceLock::new();
-    F.get_or_init(|| RailFit::new(&causal(Model::reference()), RailFitOptions::default()).unwrap())
-}
+use crate::common::{causal, causal_fit as fit, fastsim_scheme};
 
 struct Case {
     model: Model,
@@ -57,16 +45,8 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
         step_s: 1e-5,
         duration_s: 0.3,
         record_every: 1000,
-        fastsim_form: if c.fast {
-            FastsimForm::Merged
-        } else {
-            FastsimForm::default()
-        },
-        fastsim_iteration: if c.fast {
-            FastsimIteration::Corrected
-        } else {
-            FastsimIteration::Chord
-        },
+        fastsim_form: fastsim_scheme(c.fast).0,
+        fastsim_iteration: fastsim_scheme(c.fast).1,
         ..Default::default()
     };
     let pass = Pass::new(m, fit(), rough, opts).unwrap();
@@ -75,44 +55,30 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
     // Frequency domain: the causal deck's own track receptance (what `response` uses).
     let case = SinglePointCase::new(m, c.reference).unwrap();
     let law = case.law(hm.freq_hz).unwrap();
-    let h = wheelrail::track::receptance::Track::new(m)
-        .unwrap()
-        .at(hm.freq_hz)
-        .unwrap()
-        .reference_matrix();
-    let r = case
-        .system()
-        .solve(
-            hm.freq_hz,
-            &h,
-            &law,
-            &[Input {
-                displacement_m: C::new(delta, 0.0),
-                rotation_rad: C::new(psi, 0.0),
-            }],
-        )
-        .unwrap()[0];
+    let loop_with = |track: &Model| {
+        let h = wheelrail::track::receptance::Track::new(track)
+            .unwrap()
+            .at(hm.freq_hz)
+            .unwrap()
+            .reference_matrix();
+        case.system()
+            .solve(
+                hm.freq_hz,
+                &h,
+                &law,
+                &[Input {
+                    displacement_m: C::new(delta, 0.0),
+                    rotation_rad: C::new(psi, 0.0),
+                }],
+            )
+            .unwrap()[0]
+    };
+    let r = loop_with(m);
     // The same loop with the hysteretic deck's receptance: the model difference
     // (time_domain.md §2.3).
     let mut mh = *m;
     mh.support.damping = Damping::Hysteretic;
-    let hys = wheelrail::track::receptance::Track::new(&mh)
-        .unwrap()
-        .at(hm.freq_hz)
-        .unwrap()
-        .reference_matrix();
-    let rh = case
-        .system()
-        .solve(
-            hm.freq_hz,
-            &hys,
-            &law,
-            &[Input {
-                displacement_m: C::new(delta, 0.0),
-                rotation_rad: C::new(psi, 0.0),
-            }],
-        )
-        .unwrap()[0];
+    let rh = loop_with(&mh);
     for (name, t, f) in [
         ("p_n", hm.p_n, rh.p_n()),
         ("qy_n", hm.qy_n, rh.qy_n()),
@@ -157,18 +123,44 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
     }
 }
 
+/// Every law at 100, 400 and 1000 Hz: 1 % in amplitude, 1° in phase (issue 13 §1).
+fn check(c: &Case) {
+    for f in [100.0, 400.0, 1000.0] {
+        compare(c, f, 0.01, 1.0);
+    }
+}
+
+/// FASTSIM in the full-stick limit on the tangent, brush-transient low-spin reference.
+/// With spin the simplified theory always slips at the trailing edge (time_domain.md §9), so
+/// the comparison is made with no steady creepage and μ = 1000 (slip zone ∝ 1/μ, 0.04 % of
+/// the patch); transient FASTSIM in full stick is the brush model (contact.md §3.5).
+/// `fast`: FASTSIM's fast scheme (`Merged`, the `Corrected` iteration, time_domain.md §3.5 h,
+/// §4.1).
+fn fastsim_in_stick(fast: bool) -> Case {
+    let mut m = Model::reference();
+    m.operating.creepage_longitudinal = 0.0;
+    m.operating.creepage_lateral = 0.0;
+    m.operating.friction = 1000.0;
+    m.contact.linearisation = Linearisation::Tangent;
+    m.contact.transient = Transient::Brush;
+    Case {
+        model: causal(m),
+        law: LawKind::Fastsim { nx: 30, ny: 30 },
+        friction: None,
+        reference: ContactModel::LowSpin,
+        fast,
+    }
+}
+
 #[test]
 fn full_slip_matches_the_linear_loop() {
-    let c = Case {
+    check(&Case {
         model: causal(Model::reference()),
         law: LawKind::FullSlip { tabulated: true },
         friction: None,
         reference: ContactModel::HighSpin,
         fast: false,
-    };
-    for f in [100.0, 400.0, 1000.0] {
-        compare(&c, f, 0.01, 1.0);
-    }
+    });
 }
 
 #[test]
@@ -179,7 +171,7 @@ fn kalker_lag_matches_the_tangent_low_spin_loop_with_lag() {
     m.contact.transient = Transient::FirstOrderLag {
         relaxation_length_over_a: l,
     };
-    let c = Case {
+    check(&Case {
         model: causal(m),
         law: LawKind::KalkerLag {
             relaxation_length_over_a: l,
@@ -188,54 +180,15 @@ fn kalker_lag_matches_the_tangent_low_spin_loop_with_lag() {
         friction: None,
         reference: ContactModel::LowSpin,
         fast: false,
-    };
-    for f in [100.0, 400.0, 1000.0] {
-        compare(&c, f, 0.01, 1.0);
-    }
+    });
 }
 
 #[test]
 fn fastsim_fast_scheme_matches_the_brush_transient_low_spin_loop() {
-    // The same case with FASTSIM's fast scheme (`Merged`, the `Corrected` iteration,
-    // time_domain.md §3.5 h, §4.1): 1 %, 1°.
-    let mut m = Model::reference();
-    m.operating.creepage_longitudinal = 0.0;
-    m.operating.creepage_lateral = 0.0;
-    m.operating.friction = 1000.0;
-    m.contact.linearisation = Linearisation::Tangent;
-    m.contact.transient = Transient::Brush;
-    let c = Case {
-        model: causal(m),
-        law: LawKind::Fastsim { nx: 30, ny: 30 },
-        friction: None,
-        reference: ContactModel::LowSpin,
-        fast: true,
-    };
-    for f in [100.0, 400.0, 1000.0] {
-        compare(&c, f, 0.01, 1.0);
-    }
+    check(&fastsim_in_stick(true));
 }
 
 #[test]
 fn fastsim_matches_the_brush_transient_low_spin_loop() {
-    // Transient FASTSIM in full stick is the brush model (contact.md §3.5). With spin the
-    // simplified theory always slips at the trailing edge (time_domain.md §9), so the
-    // comparison is made in the full-stick limit: no steady creepage and μ = 1000 (slip
-    // zone ∝ 1/μ, 0.04 % of the patch). Tolerance 1 %, 1°.
-    let mut m = Model::reference();
-    m.operating.creepage_longitudinal = 0.0;
-    m.operating.creepage_lateral = 0.0;
-    m.operating.friction = 1000.0;
-    m.contact.linearisation = Linearisation::Tangent;
-    m.contact.transient = Transient::Brush;
-    let c = Case {
-        model: causal(m),
-        law: LawKind::Fastsim { nx: 30, ny: 30 },
-        friction: None,
-        reference: ContactModel::LowSpin,
-        fast: false,
-    };
-    for f in [100.0, 400.0, 1000.0] {
-        compare(&c, f, 0.01, 1.0);
-    }
+    check(&fastsim_in_stick(false));
 }

@@ -1,23 +1,18 @@
 //! Wear loop: per-pass growth of a small single-wavelength ripple against the linear
 //! prediction from W′ and the wear law (time_domain.md §8.3); resumption is bit-identical.
 use std::ops::ControlFlow;
-use std::sync::OnceLock;
 
 use num_complex::Complex64 as C;
 use wheelrail::case::{ContactModel, SinglePointCase};
 use wheelrail::coupling::single_point::Input;
 use wheelrail::Model;
 use wheelrail_time::pass::PassOptions;
-use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
 use wheelrail_time::wear::{
     fourier, linear_wear_prediction, Corrugation, CorrugationOptions, TrafficClass, WearLaw,
 };
 
-fn fit() -> &'static RailFit {
-    static F: OnceLock<RailFit> = OnceLock::new();
-    F.get_or_init(|| RailFit::new(&Model::reference(), RailFitOptions::default()).unwrap())
-}
+use crate::common::reference_fit as fit;
 
 fn options(passes: u64, m: u64) -> CorrugationOptions {
     CorrugationOptions {

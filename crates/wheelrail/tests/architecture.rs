@@ -364,3 +364,55 @@ fn every_integration_test_file_is_compiled() {
     }
     assert!(checked >= 40, "only {checked} test files found");
 }
+
+/// No `.unwrap()` or `.expect(…)` on a user-reachable path (README "Standards"): the library
+/// and binary sources of every crate, outside `#[cfg(test)]` modules and comments. A test
+/// module is either `#[cfg(test)] mod name;` (a file `tests.rs`, skipped) or an inline
+/// `#[cfg(test)] mod name { … }` at the end of its file (the rest of the file is skipped).
+#[test]
+fn no_unwrap_or_expect_outside_tests() {
+    let crates = workspace().join("crates");
+    let mut files = Vec::new();
+    for e in std::fs::read_dir(&crates).expect("crates/").flatten() {
+        files_under(&e.path().join("src"), &["rs"], &mut files);
+    }
+    let mut bad = Vec::new();
+    let mut lines_checked = 0;
+    for f in &files {
+        let rel = f.strip_prefix(&crates).unwrap_or(f);
+        if rel.file_name().is_some_and(|n| n == "tests.rs")
+            || rel.components().any(|c| c.as_os_str() == "tests")
+        {
+            continue;
+        }
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        let mut it = text.lines().enumerate().peekable();
+        while let Some((i, line)) = it.next() {
+            let t = line.trim_start();
+            if t.starts_with("#[cfg(test)]") {
+                let next = it.peek().map(|(_, l)| l.trim()).unwrap_or("");
+                if next.starts_with("mod ") && next.ends_with(';') {
+                    it.next();
+                    continue;
+                }
+                break;
+            }
+            if t.starts_with("//") {
+                continue;
+            }
+            lines_checked += 1;
+            if t.contains(".unwrap()") || t.contains(".expect(") {
+                bad.push(format!("{}:{}: {}", f.display(), i + 1, t));
+            }
+        }
+    }
+    assert!(
+        lines_checked > 20_000,
+        "only {lines_checked} lines checked: the scanner is broken"
+    );
+    assert!(
+        bad.is_empty(),
+        "unwrap/expect outside tests (return a typed error instead):\n{}",
+        bad.join("\n")
+    );
+}

@@ -118,6 +118,20 @@ pub fn run<F>(
 where
     F: Fn(&Case) -> Result<Vec<Row>, SolveError> + Sync,
 {
+    run_dyn(plan, base, dir, opts, &solve)
+}
+
+/// The body of [`run`], compiled once: `run` is generic over the solver closure, and each
+/// closure would otherwise instantiate the whole engine (its rayon pool, chunk writing and
+/// progress bar) in the calling crate; one dynamic call per case costs nothing beside a
+/// case's solve.
+fn run_dyn(
+    plan: &SweepPlan,
+    base: &Deck,
+    dir: &Path,
+    opts: &RunOptions,
+    solve: &(dyn Fn(&Case) -> Result<Vec<Row>, SolveError> + Sync),
+) -> Result<RunSummary, SweepError> {
     plan.validate()?;
     plan.check_size(true)?;
     let threads = thread_count(opts.threads)?.threads;

@@ -60,13 +60,17 @@ pub fn plan_2d() -> SweepPlan {
     .expect("plan")
 }
 
-pub fn synthetic(plan: &SweepPlan, case: &Case) -> Vec<Row> {
-    let k = case
-        .values
+/// The value of `key` in the case (NaN if absent or not a number).
+pub fn value_of(case: &Case, key: &str) -> f64 {
+    case.values
         .iter()
-        .find(|(k, _)| k == "contact.conformity")
+        .find(|(k, _)| k == key)
         .and_then(|(_, v)| v.parse().ok())
-        .unwrap_or(f64::NAN);
+        .unwrap_or(f64::NAN)
+}
+
+pub fn synthetic(plan: &SweepPlan, case: &Case) -> Vec<Row> {
+    let k = value_of(case, "contact.conformity");
     let mut rows = Vec::new();
     for f in plan.frequencies_hz() {
         rows.push(Row::new(case.index, f, "y", k * f, f));
