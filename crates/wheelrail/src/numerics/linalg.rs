@@ -1,7 +1,8 @@
 //! Small dense complex linear algebra: LU factorisation with partial pivoting for fixed
 //! sizes, solved in place on the stack — the determinant of the full 8×8 and 9×9
-//! closed-loop systems in the stability count (`stability.md` §1) and the Schur complement
-//! of the wheel loops (`wheel.md` §5); the fixed-wheel loops themselves are condensed
+//! closed-loop systems in the stability count (`stability.md` §1), the Schur complement
+//! of the wheel loops (`wheel.md` §5) and the 6×6 loaded bay of the discrete supports
+//! (`discrete_support.md` §9.1); the fixed-wheel loops themselves are condensed
 //! to 3×3 and solved by `numerics::cramer3` (`coupling.md` §2.7, §2.8).
 //!
 //! $$P A = L U,\qquad A x = b \iff L U x = P b$$
@@ -10,10 +11,19 @@
 
 use num_complex::Complex64;
 
-/// LU factors of an N×N complex matrix (row pivoting), stored in place.
+/// LU factors of an N×N complex matrix (row pivoting), stored in place, with the
+/// reciprocal of each pivot kept beside it so that a solve multiplies instead of dividing.
+///
+/// The one LU of the crate: the stability count's determinants (`stability.md` §1), the
+/// Schur complement of the wheel loops (`wheel.md` §5) and the loaded bay of the discrete
+/// supports, which refactors one matrix per frequency in place ([`Lu::matrix_mut`],
+/// [`Lu::refactor`]) and solves several right-hand sides per factorisation
+/// (`discrete_support.md` §9.1, (9.1)).
 #[derive(Debug, Clone, Copy)]
 pub struct Lu<const N: usize> {
     lu: [[Complex64; N]; N],
+    /// 1/u_kk, the value the elimination's multipliers use.
+    inv_pivot: [Complex64; N],
     perm: [usize; N],
 }
 
@@ -31,7 +41,36 @@ impl<const N: usize> Lu<N> {
     /// (D_r⁻¹ P A D_c⁻¹ = (D_r⁻¹ L D_r)(D_r⁻¹ U D_c⁻¹)), so the test is invariant under any
     /// scaling of rows (equations in different units) and columns (unknowns in different
     /// units), while the arithmetic of the factorisation is that of A itself.
-    pub fn new(mut a: [[Complex64; N]; N]) -> Option<Self> {
+    pub fn new(a: [[Complex64; N]; N]) -> Option<Self> {
+        let mut lu = Self::identity();
+        lu.lu = a;
+        lu.refactor().then_some(lu)
+    }
+
+    /// The factors of the identity (a placeholder to be refilled through
+    /// [`Lu::matrix_mut`] and [`Lu::refactor`]).
+    pub fn identity() -> Self {
+        let zero = Complex64::new(0.0, 0.0);
+        let one = Complex64::new(1.0, 0.0);
+        Lu {
+            lu: core::array::from_fn(|i| core::array::from_fn(|j| if i == j { one } else { zero })),
+            inv_pivot: [one; N],
+            perm: core::array::from_fn(|i| i),
+        }
+    }
+
+    /// The storage of the factors, to be overwritten with the next matrix to factorise by
+    /// [`Lu::refactor`] (no copy of an N×N matrix per factorisation). Until then the
+    /// factors are not valid.
+    pub fn matrix_mut(&mut self) -> &mut [[Complex64; N]; N] {
+        &mut self.lu
+    }
+
+    /// Factorise in place the matrix held in the storage ([`Lu::matrix_mut`]), with the
+    /// test of [`Lu::new`]; `false` where [`Lu::new`] gives `None` (the factors are then
+    /// not valid).
+    pub fn refactor(&mut self) -> bool {
+        let a = &mut self.lu;
         // Squared scales, for the singularity test only (|a_ij|² computed once; a NaN or
         // an infinity anywhere makes the total non-finite).
         let mut mag = [[0.0f64; N]; N];
@@ -47,7 +86,7 @@ impl<const N: usize> Lu<N> {
             }
         }
         if !total.is_finite() || row2.contains(&0.0) {
-            return None;
+            return false;
         }
         // Column scales c_j² = max_i |a_ij|²/r_i² ≤ 1, needed only when a pivot fails the
         // cheaper sufficient test |u_kk|² ≥ tol²·r_p² (which implies the exact one).
@@ -66,10 +105,8 @@ impl<const N: usize> Lu<N> {
         };
         let mut col2: Option<[f64; N]> = None;
         let tol2 = Self::PIVOT_TOLERANCE * Self::PIVOT_TOLERANCE;
-        let mut perm = [0usize; N];
-        for (i, p) in perm.iter_mut().enumerate() {
-            *p = i;
-        }
+        let perm = &mut self.perm;
+        *perm = core::array::from_fn(|i| i);
         for k in 0..N {
             let mut piv = k;
             let mut best = a[k][k].norm_sqr();
@@ -81,37 +118,36 @@ impl<const N: usize> Lu<N> {
                 }
             }
             if best == 0.0 || !best.is_finite() {
-                return None;
+                return false;
             }
             let r2 = row2[perm[piv]];
             if best < tol2 * r2 && best < tol2 * r2 * col2.get_or_insert_with(col_scales)[k] {
-                return None;
+                return false;
             }
             if piv != k {
                 a.swap(piv, k);
                 perm.swap(piv, k);
             }
             let inv = a[k][k].inv();
-            for i in (k + 1)..N {
-                let f = a[i][k] * inv;
-                a[i][k] = f;
+            self.inv_pivot[k] = inv;
+            let (top, rest) = a.split_at_mut(k + 1);
+            let rk = &top[k];
+            for row in rest.iter_mut() {
+                let f = row[k] * inv;
+                row[k] = f;
                 if f != Complex64::new(0.0, 0.0) {
                     for j in (k + 1)..N {
-                        let t = a[k][j];
-                        a[i][j] -= f * t;
+                        row[j] -= f * rk[j];
                     }
                 }
             }
         }
-        Some(Lu { lu: a, perm })
+        true
     }
 
-    /// Solve A x = b.
+    /// Solve A x = b (the back substitution multiplies by the stored reciprocal pivots).
     pub fn solve(&self, b: &[Complex64; N]) -> [Complex64; N] {
-        let mut x = [Complex64::new(0.0, 0.0); N];
-        for (i, xi) in x.iter_mut().enumerate() {
-            *xi = b[self.perm[i]];
-        }
+        let mut x: [Complex64; N] = core::array::from_fn(|i| b[self.perm[i]]);
         for i in 0..N {
             let mut s = x[i];
             for j in 0..i {
@@ -124,7 +160,7 @@ impl<const N: usize> Lu<N> {
             for j in (i + 1)..N {
                 s -= self.lu[i][j] * x[j];
             }
-            x[i] = s / self.lu[i][i];
+            x[i] = s * self.inv_pivot[i];
         }
         x
     }
@@ -316,6 +352,57 @@ mod tests {
             .expect("regular")
             .determinant();
         assert!((d_full - d_red).norm() < 1e-12 * d_full.norm());
+    }
+
+    /// The in-place refactorisation of a reused `Lu` equals a fresh one bit for bit, and its
+    /// reciprocal-pivot solve reproduces a known solution (the discrete bay's use).
+    #[test]
+    fn refactor_in_place_equals_new() {
+        let mk = |s: f64| {
+            let mut a = [[c(0.0, 0.0); 6]; 6];
+            for (i, row) in a.iter_mut().enumerate() {
+                for (j, v) in row.iter_mut().enumerate() {
+                    let t = (i * i * 5 + j * 3 + i * j) as f64 + s;
+                    *v = c((t * 0.29).sin(), (t * 0.17).cos() - 0.3);
+                    if i == j {
+                        *v += c(0.5, 0.0);
+                    }
+                }
+            }
+            a
+        };
+        let x0 = [
+            c(1.0, -2.0),
+            c(0.5, 0.0),
+            c(0.0, 3.0),
+            c(-4.0, 1.0),
+            c(0.25, 0.5),
+            c(2.0, 2.0),
+        ];
+        let mut reused = Lu::new(mk(0.0)).expect("regular");
+        for s in [1.0, 2.5] {
+            let a = mk(s);
+            *reused.matrix_mut() = a;
+            assert!(reused.refactor());
+            let fresh = Lu::new(a).expect("regular");
+            let b = mat_vec(&a, &x0);
+            let (xr, xf) = (reused.solve(&b), fresh.solve(&b));
+            for ((u, v), w) in xr.iter().zip(xf.iter()).zip(x0.iter()) {
+                assert_eq!(
+                    (u.re.to_bits(), u.im.to_bits()),
+                    (v.re.to_bits(), v.im.to_bits())
+                );
+                assert!((u - w).norm() < 1e-12, "{u} vs {w}");
+            }
+            let (dr, df) = (reused.determinant(), fresh.determinant());
+            assert_eq!(
+                (dr.re.to_bits(), dr.im.to_bits()),
+                (df.re.to_bits(), df.im.to_bits())
+            );
+        }
+        // A singular matrix written into the storage is refused.
+        *reused.matrix_mut() = [[c(1.0, 0.0); 6]; 6];
+        assert!(!reused.refactor());
     }
 
     #[test]

@@ -10,15 +10,14 @@
 //!
 //! Submodules by concern: `assembly` ([`Bay::fill`]: the per-frequency quantities of §§5–6
 //! and the factorisation of (9.1)), `roots` (the Floquet roots of (5.3), §9.1 step 2, §9.2),
-//! `lu` (the small LU factorisation); this file holds the free waves, the bay and its
+//! (the LU factorisation is `numerics::linalg::Lu`); this file holds the free waves, the bay and its
 //! solution for a load (§7).
 
 mod assembly;
-mod lu;
 mod roots;
 
+use crate::numerics::linalg::Lu;
 use crate::numerics::poly::abs1;
-use lu::Lu;
 use num_complex::Complex64;
 
 type C = Complex64;

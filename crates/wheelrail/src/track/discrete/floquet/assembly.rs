@@ -1,9 +1,8 @@
 //! Assembly of the loaded bay at one frequency: T_j, w_j, q_j, the Floquet roots, μ_p, ν_p,
 //! κ, E and the factorisation of M (`docs/model/discrete_support.md` §§5–6, §9.1).
 
-use super::lu::Lu;
 use super::roots::{floquet_roots, Secular, MAX_WAVES};
-use super::{csqrt, half_angle, recip, Bay, FreeWaves, C, ONE, ZERO};
+use super::{csqrt, half_angle, recip, Bay, FreeWaves, Lu, C, ONE, ZERO};
 use crate::error::{Error, Result};
 use crate::numerics::poly::abs1;
 
@@ -42,12 +41,6 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
         w: &mut [C; NW],
         warm: bool,
     ) -> Result<(Self, bool)> {
-        let identity: [[C; NW]; NW] =
-            core::array::from_fn(|r| core::array::from_fn(|c| if r == c { ONE } else { ZERO }));
-        let lu = Lu::new(identity).ok_or(Error::Singular {
-            what: "identity (placeholder factorisation)",
-            freq_hz,
-        })?;
         let mut bay = Bay {
             length_m,
             k: waves.k,
@@ -57,7 +50,7 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
             mu: [ZERO; NW],
             kappa: [[ZERO; NW]; NW],
             em: [[ZERO; NW]; NW],
-            lu,
+            lu: Lu::identity(),
             row_minus: [ONE; NW],
             row_plus: [ONE; NW],
             col_minus: [ONE; NW],
@@ -195,7 +188,7 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
                 let (d1, d2) = (qj - mu[p], ONE - qj * mu[p]);
                 let r = recip(d1 * d2);
                 em[j][p] = -kap * (d1 * r);
-                self.lu.lu[j][p] = kap * qj * r;
+                self.lu.matrix_mut()[j][p] = kap * qj * r;
             }
         }
         let singular = Error::Singular {
@@ -213,7 +206,7 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
             self.col_minus[j] = recip(f[2]);
             self.col_plus[j] = recip(f[3]);
         }
-        if !self.lu.factor() {
+        if !self.lu.refactor() {
             return Err(singular);
         }
         Ok(warmed)
