@@ -199,10 +199,24 @@ pub(super) fn newton_track_scalar<const NW: usize>(
     w: &mut [C; NW],
 ) -> Option<[f64; NW]> {
     let mut res = [0.0; NW];
+    // The first evaluation at every start, and the one-step acceptance (§9.1 step 2).
+    let mut f = [ZERO; NW];
+    let mut df = [ZERO; NW];
+    let mut mag = [0.0; NW];
+    let mut sr = [ZERO; NW];
     for p in 0..NW {
-        let mut z = w[p];
+        (f[p], df[p], mag[p], sr[p]) = det_fast(sec, wj, w[p]);
+    }
+    let first = first_step(w, &f, &df, &mag, &sr)?;
+    for p in 0..NW {
+        let (mut z, stop) = first[p];
+        if let Some(r) = stop {
+            res[p] = r;
+            w[p] = z;
+            continue;
+        }
         let mut done = false;
-        for _ in 0..MAX_NEWTON {
+        for _ in 1..MAX_NEWTON {
             let (f, df, mag, sr) = det_fast(sec, wj, z);
             let step = f * recip(df + f * sr);
             if !step.is_finite() {
@@ -223,6 +237,147 @@ pub(super) fn newton_track_scalar<const NW: usize>(
         w[p] = z;
     }
     Some(res)
+}
+
+/// Newton's method on P for each root alone, every root stopped only by a measured step
+/// ≤ 1e-8 relative and polished by it (no one-step acceptance): the reference against which
+/// the roots accepted by [`first_step`] are tested (`docs/model/discrete_support.md` (9.3)).
+#[cfg(test)]
+pub(super) fn newton_track_plain<const NW: usize>(
+    sec: &Secular<NW>,
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> Option<[f64; NW]> {
+    let mut res = [0.0; NW];
+    for p in 0..NW {
+        let mut z = w[p];
+        let mut done = false;
+        for _ in 0..4 * MAX_NEWTON {
+            let (f, df, mag, sr) = det_fast(sec, wj, z);
+            let (next, stop) = newton_update(z, f, df, mag, sr)?;
+            z = next;
+            if let Some(r) = stop {
+                res[p] = r;
+                done = true;
+                break;
+            }
+        }
+        if !done {
+            return None;
+        }
+        w[p] = z;
+    }
+    Some(res)
+}
+
+/// For a test: at the starts `w`, the number of roots that [`first_step`] accepts by the
+/// estimate (9.3), and the number it would otherwise have left for a second evaluation (those
+/// not stopped by the measured step).
+#[cfg(test)]
+pub(super) fn newton_track_first_only<const NW: usize>(
+    sec: &Secular<NW>,
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> Option<(usize, usize)> {
+    let mut f = [ZERO; NW];
+    let mut df = [ZERO; NW];
+    let mut mag = [0.0; NW];
+    let mut sr = [ZERO; NW];
+    for p in 0..NW {
+        (f[p], df[p], mag[p], sr[p]) = det_fast(sec, wj, w[p]);
+    }
+    let first = first_step(w, &f, &df, &mag, &sr)?;
+    let (mut accepted, mut needed) = (0, 0);
+    for p in 0..NW {
+        let (_, stop) = newton_update(w[p], f[p], df[p], mag[p], sr[p])?;
+        if stop.is_none() {
+            needed += 1;
+            if first[p].1.is_some() {
+                accepted += 1;
+            }
+        }
+    }
+    Some((accepted, needed))
+}
+
+/// Largest estimated relative error |e₁|/|z₁| of a root accepted after one evaluation by
+/// [`first_step`] (`docs/model/discrete_support.md` §9.1 step 2, (9.3)): below the rounding
+/// of the roots that the two-evaluation stop leaves.
+const ONE_STEP_ERROR: f64 = 1e-15;
+/// Largest |a_m|/|z_p − z_m| (every other root's correction against its distance) for the
+/// estimate (9.3) of root p to be used: the starts must be well separated on the scale of
+/// their errors (two starts on one root, a missing root, fail it).
+const ONE_STEP_SEPARATION: f64 = 1e-3;
+
+/// The first evaluation's outcome for every root, from (det A, (det A)′, scale, Σ_j 1/(z − w_j))
+/// at the starts `z` (`docs/model/discrete_support.md` §9.1 step 2): for each root the next
+/// iterate and, if it is accepted, its relative residual. A root whose Newton step is already
+/// ≤ 1e-8 relative (with the residual test) stops as in [`newton_update`] (z − s); otherwise the
+/// Ehrlich–Aberth correction a_p = s_p/(1 − s_p S_p), S_p = Σ_{m≠p} 1/(z_p − z_m), is accepted
+/// when the estimate (9.3) of its error, |e₁| ≈ |a_p|² Σ_{m≠p} |a_m|/|z_p − z_m|², is below
+/// [`ONE_STEP_ERROR`] relative, every other start is separated from it by more than its own
+/// correction / [`ONE_STEP_SEPARATION`], and the estimated residual |det A|/scale · |e₁|/|a_p|
+/// passes [`NEWTON_RESIDUAL`]; a root not accepted goes on from the Newton iterate z − s.
+/// `None` for a step that is not finite.
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+fn first_step<const NW: usize>(
+    z: &[C; NW],
+    f: &[C; NW],
+    df: &[C; NW],
+    mag: &[f64; NW],
+    sr: &[C; NW],
+) -> Option<[(C, Option<f64>); NW]> {
+    let mut step = [ZERO; NW];
+    let mut res = [0.0; NW];
+    for p in 0..NW {
+        step[p] = f[p] * recip(df[p] + f[p] * sr[p]);
+        if !step[p].is_finite() {
+            return None;
+        }
+        res[p] = abs1(f[p]) / mag[p];
+    }
+    // S_p and 1/|z_p − z_m|², each pair once (1/(z_m − z_p) = −1/(z_p − z_m)).
+    let mut sum = [ZERO; NW];
+    let mut inv2 = [[0.0; NW]; NW];
+    for p in 0..NW {
+        for m in 0..p {
+            let d = z[p] - z[m];
+            let nd = 1.0 / (d.re * d.re + d.im * d.im);
+            let r = C::new(d.re * nd, -d.im * nd);
+            sum[p] += r;
+            sum[m] -= r;
+            inv2[p][m] = nd;
+            inv2[m][p] = nd;
+        }
+    }
+    let a: [C; NW] = core::array::from_fn(|p| step[p] * recip(ONE - step[p] * sum[p]));
+    let mut out = [(ZERO, None); NW];
+    for p in 0..NW {
+        let small = abs1(step[p]) <= 1e-8 * abs1(z[p]);
+        if small && res[p] <= NEWTON_RESIDUAL {
+            out[p] = (z[p] - step[p], Some(res[p]));
+            continue;
+        }
+        out[p] = (z[p] - step[p], None);
+        let mut e = 0.0;
+        let mut separated = a[p].is_finite();
+        for m in 0..NW {
+            if m != p {
+                let am = abs1(a[m]);
+                separated &= am * am * inv2[p][m] <= ONE_STEP_SEPARATION * ONE_STEP_SEPARATION;
+                e += am * inv2[p][m];
+            }
+        }
+        let ap = abs1(a[p]);
+        let e1 = ap * ap * e;
+        let z1 = z[p] - a[p];
+        let r1 = res[p] * (e1 / ap);
+        if separated && e1 <= ONE_STEP_ERROR * abs1(z1) && r1 <= NEWTON_RESIDUAL {
+            out[p] = (z1, Some(r1));
+        }
+    }
+    Some(out)
 }
 
 /// Warm roots by Newton's method on P (P/P′ = det A/((det A)′ + det A Σ_j 1/(w − w_j))),
@@ -250,7 +405,21 @@ pub(super) fn newton_track<const NW: usize>(
     let mut zi = w.map(|z| z.im);
     let mut done = [false; NW];
     let mut left = NW;
-    let mut iter = 0;
+    // The first evaluation at every start, with the one-step acceptance (9.3).
+    let mut iter = 1;
+    {
+        let (f, df, mag, sr) = det_lanes(sec, wj, &zr, &zi);
+        let first = first_step(w, &f, &df, &mag, &sr)?;
+        for p in 0..NW {
+            let (z, stop) = first[p];
+            (zr[p], zi[p]) = (z.re, z.im);
+            if let Some(r) = stop {
+                res[p] = r;
+                done[p] = true;
+                left -= 1;
+            }
+        }
+    }
     while iter < MAX_NEWTON && left > SCALAR_TAIL {
         iter += 1;
         let (f, df, mag, sr) = det_lanes(sec, wj, &zr, &zi);
@@ -474,6 +643,9 @@ fn check_roots<const NW: usize>(
     res: &[f64; NW],
     freq_hz: f64,
 ) -> Result<()> {
+    // |w_p|₁ and |w_j|₁ once (the same values the tests below used to recompute).
+    let aw = w.map(abs1);
+    let awj = wj.map(abs1);
     for p in 0..NW {
         if res[p].is_nan() || res[p] > MAX_RESIDUAL {
             return Err(Error::NoConvergence {
@@ -485,7 +657,7 @@ fn check_roots<const NW: usize>(
             });
         }
         for j in 0..NW {
-            if abs1(w[p] - wj[j]) <= COINCIDENCE * abs1(wj[j]).max(abs1(w[p])) {
+            if abs1(w[p] - wj[j]) <= COINCIDENCE * awj[j].max(aw[p]) {
                 return Err(Error::Singular {
                     what: "Floquet root at a free-wave pole (a wave the supports do not see)",
                     freq_hz,
@@ -493,7 +665,7 @@ fn check_roots<const NW: usize>(
             }
         }
         for r in 0..p {
-            if abs1(w[p] - w[r]) <= COINCIDENCE * abs1(w[p]).max(abs1(w[r])) {
+            if abs1(w[p] - w[r]) <= COINCIDENCE * aw[p].max(aw[r]) {
                 return Err(Error::Singular {
                     what: "coincident Floquet roots",
                     freq_hz,

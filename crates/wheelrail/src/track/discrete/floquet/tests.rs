@@ -1,7 +1,9 @@
 //! The factorised solve of (7.2) (`docs/model/discrete_support.md` §9.1, (9.1)) against the
 //! direct one: C ∓ ΛE assembled entry by entry from (6.1) and factorised on its own.
 
-use super::roots::{newton_track, newton_track_scalar, Secular};
+use super::roots::{
+    newton_track, newton_track_first_only, newton_track_plain, newton_track_scalar, Secular,
+};
 use super::*;
 use crate::track::discrete::DiscreteTrack;
 use crate::Model;
@@ -84,6 +86,35 @@ fn factorised_bay_solve_equals_the_direct_one() {
 /// The lane-wise Newton tracking of the Floquet roots ([`newton_track`]) against the kept
 /// one-root-at-a-time reference ([`newton_track_scalar`]): identical bits (tolerance 0) at
 /// every frequency of the 1000-point log grid 20–2500 Hz, from the sweep's own starts.
+/// The factored form of (5.3) at one frequency of a sweep, as `Bay::fill` builds it.
+fn secular_at(
+    track: &DiscreteTrack,
+    kd: &[[C; 2]; 2],
+    l: f64,
+    f: f64,
+    free_roots: &mut [C; 6],
+    warm: bool,
+) -> ([C; 6], Secular<6>) {
+    use crate::track::discrete::free;
+    let (waves, _) = free::lateral_waves(&track.lateral_free, f, free_roots, warm).unwrap();
+    let mut wj = [ZERO; 6];
+    let mut sec = Secular {
+        g: [[ZERO; 3]; 6],
+        kd: [kd[0][0], kd[0][1], kd[1][0], kd[1][1]],
+        tmag: [0.0; 6],
+        two: true,
+    };
+    for j in 0..6 {
+        let (s, c, _) = half_angle(waves.k[j] * (0.5 * l));
+        wj[j] = s * s;
+        let fj = 0.5 * C::new(0.0, 1.0) * (2.0 * s * c) * waves.rho[j];
+        let (s0, s1) = (waves.sup[j][0], waves.sup[j][1]);
+        sec.g[j] = [fj * s0 * s0, fj * s0 * s1, fj * s1 * s1];
+        sec.tmag[j] = (fj * s0 * (s0 * kd[0][0])).norm() + (fj * s1 * (s1 * kd[1][1])).norm();
+    }
+    (wj, sec)
+}
+
 #[test]
 fn lane_newton_tracking_equals_the_scalar_one_bit_for_bit() {
     use crate::track::discrete::{free, DiscreteTracker};
@@ -96,24 +127,7 @@ fn lane_newton_tracking_equals_the_scalar_one_bit_for_bit() {
     for i in 0..1000 {
         let f = 20.0 * (2500.0_f64 / 20.0).powf(i as f64 / 999.0);
         let (mut free_roots, start, warm) = tracker.start(f);
-        let (waves, _) =
-            free::lateral_waves(&track.lateral_free, f, &mut free_roots, warm).unwrap();
-        // T_j, w_j and the factored form as `Bay::fill` builds them (5.3).
-        let mut wj = [ZERO; 6];
-        let mut sec = Secular {
-            g: [[ZERO; 3]; 6],
-            kd: [kd[0][0], kd[0][1], kd[1][0], kd[1][1]],
-            tmag: [0.0; 6],
-            two: true,
-        };
-        for j in 0..6 {
-            let (s, c, _) = half_angle(waves.k[j] * (0.5 * l));
-            wj[j] = s * s;
-            let fj = 0.5 * C::new(0.0, 1.0) * (2.0 * s * c) * waves.rho[j];
-            let (s0, s1) = (waves.sup[j][0], waves.sup[j][1]);
-            sec.g[j] = [fj * s0 * s0, fj * s0 * s1, fj * s1 * s1];
-            sec.tmag[j] = (fj * s0 * (s0 * kd[0][0])).norm() + (fj * s1 * (s1 * kd[1][1])).norm();
-        }
+        let (wj, sec) = secular_at(&track, &kd, l, f, &mut free_roots, warm);
         if warm {
             let (mut a, mut b) = (start, start);
             let (ra, rb) = (
@@ -134,4 +148,68 @@ fn lane_newton_tracking_equals_the_scalar_one_bit_for_bit() {
         tracker = t2;
     }
     assert!(compared > 900, "only {compared} warm frequencies compared");
+}
+
+/// The one-step acceptance of the Floquet roots ((9.3), [`newton_track`]) against Newton's
+/// method with the measured stop only ([`newton_track_plain`]), from the sweep's own starts:
+/// every root within 1e-14 relative (the error (9.3) allows 1e-15 plus the rounding of the two
+/// polished roots), on the 1000-point log grid 20–2500 Hz and a 0.05 % grid over ±2 % of the
+/// lateral pinned–pinned frequencies below 3 kHz, at L = 0.6 and 0.3 m; and at least half of
+/// the roots not stopped by the measured step are accepted after one evaluation.
+#[test]
+fn one_step_roots_equal_the_newton_converged_ones() {
+    use crate::track::discrete::{free, DiscreteTracker};
+    let model = Model::reference();
+    for &l in &[0.6, 0.3] {
+        let track = DiscreteTrack::new(&model, l).unwrap();
+        let kd = free::lateral_support(&model.support, l);
+        let pp = track.pinned_pinned_hz().unwrap();
+        let mut grids: Vec<Vec<f64>> = vec![(0..1000)
+            .map(|i| 20.0 * (2500.0_f64 / 20.0).powf(i as f64 / 999.0))
+            .collect()];
+        for &fp in pp.lateral_all_hz.iter().filter(|&&f| f < 3000.0) {
+            grids.push((0..81).map(|i| fp * (0.98 + 0.0005 * i as f64)).collect());
+        }
+        let (mut worst, mut compared, mut one_step, mut needed) = (0.0f64, 0, 0, 0);
+        for grid in grids {
+            let mut tracker = DiscreteTracker::new();
+            for &f in &grid {
+                let (mut free_roots, start, warm) = tracker.start(f);
+                let (wj, sec) = secular_at(&track, &kd, l, f, &mut free_roots, warm);
+                if warm {
+                    let (mut a, mut b) = (start, start);
+                    let (ra, rb) = (
+                        newton_track(&sec, &wj, &mut a),
+                        newton_track_plain(&sec, &wj, &mut b),
+                    );
+                    if let (Some(_), Some(_)) = (ra, rb) {
+                        for p in 0..6 {
+                            worst = worst.max((a[p] - b[p]).norm() / b[p].norm());
+                        }
+                        compared += 1;
+                    }
+                    // How many roots the first evaluation settles, by the measured step
+                    // and by (9.3).
+                    let mut c = start;
+                    if let Some((acc, need)) = newton_track_first_only(&sec, &wj, &mut c) {
+                        one_step += acc;
+                        needed += need;
+                    }
+                }
+                let mut t2 = tracker;
+                track.solve_tracked(f, &mut t2).unwrap();
+                tracker = t2;
+            }
+        }
+        assert!(
+            compared > 1000,
+            "L {l}: only {compared} frequencies compared"
+        );
+        assert!(worst <= 1e-14, "L {l}: one-step roots differ by {worst:e}");
+        assert!(
+            2 * one_step >= needed,
+            "L {l}: (9.3) accepted {one_step} of {needed} roots"
+        );
+        eprintln!("L {l}: worst {worst:e}, (9.3) accepted {one_step} of {needed} ({compared} frequencies)");
+    }
 }
