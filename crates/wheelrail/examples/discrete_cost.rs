@@ -4,7 +4,9 @@
 //! argument `dump`, prints every receptance of that grid and of a 2000-point log grid
 //! 20–3000 Hz at x₀ = 0, L/4, L/2 (full precision), to compare two builds; with `cold`, the same from every frequency solved alone;
 //! with `continuous`, the continuous track's `Track::sweep` on both grids (the default model,
-//! which a change to the discrete track must leave bit for bit unchanged).
+//! which a change to the discrete track must leave bit for bit unchanged); with `stability`,
+//! the stability reports of the reference deck's three loops (`stability.md`; the crate's LU
+//! determinants, which a change to `numerics::linalg` must leave bit for bit unchanged).
 //!
 //! `cargo run --release -p wheelrail --example discrete_cost -- 1`
 
@@ -25,6 +27,24 @@ fn main() -> Result<()> {
     let discrete = DiscreteTrack::new(&model, 0.6)?;
     let grid = log_grid(20.0, 2500.0, 1000);
     let mode = args.get(2).map(String::as_str);
+    if mode == Some("stability") {
+        use wheelrail::case::{ContactModel, SinglePointCase, TwoPointCase};
+        use wheelrail::stability::{self, CausalReference};
+        let refs = CausalReference::default();
+        for which in [ContactModel::LowSpin, ContactModel::HighSpin] {
+            let case = SinglePointCase::new(&model, which)?;
+            println!(
+                "{which:?} {:?}",
+                stability::single_point(&case, &refs, 20_000.0)?
+            );
+        }
+        let case = TwoPointCase::new(&model)?;
+        println!(
+            "two-point {:?}",
+            stability::two_point(&case, &refs, 20_000.0)?
+        );
+        return Ok(());
+    }
     if mode == Some("continuous") {
         let track = Track::new(&model)?;
         for g in [grid, log_grid(20.0, 3000.0, 2000)] {
