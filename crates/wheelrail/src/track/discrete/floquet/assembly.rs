@@ -177,18 +177,20 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
         }
         for j in 0..NW {
             let qj = q[j];
+            // ρ̂_j s_j once per wave: κ_jp = (ρ̂_j s_j)ᵀ K_d ν_p.
+            let rs: [C; NS] = core::array::from_fn(|a| waves.rho[j] * waves.sup[j][a]);
             for p in 0..NW {
-                let mut kn = ZERO;
+                let mut kap = ZERO;
                 for a in 0..NS {
-                    kn += waves.sup[j][a] * kdnu[p][a];
+                    kap += rs[a] * kdnu[p][a];
                 }
-                let kap = waves.rho[j] * kn;
                 kappa[j][p] = kap;
-                // 1/(q − μ) and 1/(1 − qμ) from one reciprocal of their product.
+                // 1/(q − μ) and 1/(1 − qμ) from one reciprocal of their product:
+                // u = κ/((q − μ)(1 − qμ)), E_jp = −u (q − μ), M_jp = u q.
                 let (d1, d2) = (qj - mu[p], ONE - qj * mu[p]);
-                let r = recip(d1 * d2);
-                em[j][p] = -kap * (d1 * r);
-                self.lu.matrix_mut()[j][p] = kap * qj * r;
+                let u = kap * recip(d1 * d2);
+                em[j][p] = -(u * d1);
+                self.lu.matrix_mut()[j][p] = u * qj;
             }
         }
         let singular = Error::Singular {
