@@ -341,6 +341,15 @@ fn the_page_in_headless_chromium() {
         "map_ms": map_ms, "map_median_ms": median(map_ms.clone()), "map_points": 81 * 500,
         "map_fetch_median_ms": part("map", m0, "fetch_ms"),
         "map_draw_median_ms": part("map", m0, "draw_ms"),
+        // the fetch split: body (request → whole answer), parse, server (its own time), bytes
+        "fig2_body_median_ms": part("fig2", n0, "body_ms"),
+        "fig2_parse_median_ms": part("fig2", n0, "parse_ms"),
+        "fig2_server_median_ms": part("fig2", n0, "server_ms"),
+        "fig2_bytes": part("fig2", n0, "bytes"),
+        "map_body_median_ms": part("map", m0, "body_ms"),
+        "map_parse_median_ms": part("map", m0, "parse_ms"),
+        "map_server_median_ms": part("map", m0, "server_ms"),
+        "map_bytes": part("map", m0, "bytes"),
         "profile": if cfg!(debug_assertions) { "dev" } else { "release" },
     });
     std::fs::write(out.join("timings.json"), report.to_string()).expect("write timings");

@@ -207,11 +207,25 @@
   function freqSpec() { return state.freq.start + ":" + state.freq.stop + ":" + state.freq.n; }
 
   // ---- requests: latest wins; one in flight per kind
-  async function post(cmd, body) {
+  // `t` (optional) receives the split of the request: body_ms (request sent -> whole answer
+  // received), parse_ms (answer -> object), server_ms (the server's own time, from its
+  // Server-Timing header) and bytes (the answer's size).
+  async function post(cmd, body, t) {
+    const t0 = performance.now();
     const r = await fetch("/api/" + cmd, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
-    const j = await r.json();
+    const text = await r.text();
+    const t1 = performance.now();
+    const j = JSON.parse(text);
+    if (t) {
+      t.body_ms = t1 - t0; t.parse_ms = performance.now() - t1; t.bytes = text.length;
+      t.server_ms = serverMs(r);
+    }
     if (!r.ok) throw new Error(j.error || "HTTP " + r.status);
     return j;
+  }
+  function serverMs(r) {
+    const m = /dur=([0-9.]+)/.exec(r.headers.get("Server-Timing") || "");
+    return m ? Number(m[1]) : null;
   }
   const jobs = {
     fig2: { busy: false, again: false, t0: 0, run: runFig2 },
@@ -248,14 +262,15 @@
     try {
       const tf = performance.now();
       // the CLI's JSON, top-level keys the page draws only (the same numbers)
-      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"] }, req));
+      const split = {};
+      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"] }, req), split);
       const tr = performance.now();
       showError("");
       W.lastResponse = resp; W.lastRequest = req;
       drawFig2(resp);
       await Promise.resolve(); // uPlot commits its redraw in a microtask
       const t1 = performance.now();
-      W.timings.fig2.push({ total_ms: t1 - t0, wait_ms: tf - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: resp.frequency_hz.length });
+      W.timings.fig2.push(Object.assign({ total_ms: t1 - t0, wait_ms: tf - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: resp.frequency_hz.length }, split));
       W.ready.fig2 = true;
       $("status").textContent = "response redrawn in " + (t1 - t0).toFixed(1) + " ms (" + resp.frequency_hz.length + " frequencies)";
       post("deck-toml", { set: req.set }).then((d) => { $("deck-toml").textContent = d.toml; W.toml = d.toml; }, () => {});
@@ -277,12 +292,13 @@
     const key = JSON.stringify(req);
     try {
       const tf = performance.now();
-      const m = await post("growth-map", req);
+      const split = {};
+      const m = await post("growth-map", req, split);
       const tr = performance.now();
       W.lastMap = m; jobs.map.key = key;
       drawMap();
       const t1 = performance.now();
-      W.timings.map.push({ total_ms: t1 - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: m.frequency_hz.length * m.conformity.length });
+      W.timings.map.push(Object.assign({ total_ms: t1 - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: m.frequency_hz.length * m.conformity.length }, split));
       W.ready.map = true;
     } catch (e) {
       showError(e.message);

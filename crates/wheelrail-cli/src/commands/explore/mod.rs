@@ -251,13 +251,17 @@ fn serve(mut rq: tiny_http::Request, limiter: &Limiter) {
             );
         }
         let cmd = cmd.to_string();
+        let started = Instant::now();
         let answer = std::panic::catch_unwind(|| api::handle(&cmd, &body));
+        // the server's own time (parse, compute, encode), for the page's timings
+        let timing = format!("app;dur={:.2}", started.elapsed().as_secs_f64() * 1e3);
         match answer {
             Ok(Ok(a)) => {
                 let mut r = Response::from_data(a.json.into_bytes()).with_status_code(200);
                 for h in [
                     header("Content-Type", JSON),
                     header("Cache-Control", "no-store"),
+                    header("Server-Timing", &timing),
                 ]
                 .into_iter()
                 .flatten()
