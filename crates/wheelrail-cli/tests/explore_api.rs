@@ -457,3 +457,129 @@ fn requests_above_the_rate_get_429() {
     assert!(limited >= 10, "{codes:?}");
     assert!(codes.iter().all(|&c| c == 200 || c == 429), "{codes:?}");
 }
+
+/// An `"encoding": "f64"` answer read by a decoder written here from the layout documented
+/// in `wheelrail_io::outputs::f64_columns`: u32 LE header length, JSON header, zero padding
+/// to a multiple of 8, little-endian binary64 values.
+fn decode_f64(b: &[u8]) -> serde_json::Value {
+    let h = u32::from_le_bytes(b[..4].try_into().expect("4 bytes")) as usize;
+    let head: serde_json::Value = serde_json::from_slice(&b[4..4 + h]).expect("header JSON");
+    let start = (4 + h).div_ceil(8) * 8;
+    assert!(b[4 + h..start].iter().all(|&z| z == 0), "zero padding");
+    assert_eq!((b.len() - start) % 8, 0, "whole values");
+    let vals: Vec<f64> = b[start..]
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+        .collect();
+    fn nest(shape: &[u64], vals: &[f64]) -> serde_json::Value {
+        match shape {
+            [] => json!(vals[0]),
+            [n, rest @ ..] => {
+                let w = rest.iter().product::<u64>() as usize;
+                (0..*n as usize)
+                    .map(|i| nest(rest, &vals[i * w..]))
+                    .collect()
+            }
+        }
+    }
+    fn build(v: &serde_json::Value, vals: &[f64]) -> serde_json::Value {
+        match v {
+            serde_json::Value::Object(m) if m.contains_key("$f64") => {
+                let o = m["$f64"].as_u64().expect("offset") as usize;
+                let shape: Vec<u64> = m["shape"]
+                    .as_array()
+                    .expect("shape")
+                    .iter()
+                    .map(|d| d.as_u64().expect("dimension"))
+                    .collect();
+                nest(&shape, &vals[o..])
+            }
+            serde_json::Value::Object(m) => serde_json::Value::Object(
+                m.iter().map(|(k, x)| (k.clone(), build(x, vals))).collect(),
+            ),
+            serde_json::Value::Array(a) => a.iter().map(|x| build(x, vals)).collect(),
+            other => other.clone(),
+        }
+    }
+    build(&head, &vals)
+}
+
+/// Every number of `a` and `b` at the same place, bit for bit (and the rest equal).
+fn same_bits(a: &serde_json::Value, b: &serde_json::Value, at: &str) {
+    use serde_json::Value as V;
+    match (a, b) {
+        (V::Number(x), V::Number(y)) if x.is_f64() => {
+            assert!(y.is_f64(), "{at}: {x} vs {y}");
+            let (x, y) = (x.as_f64().expect("f64"), y.as_f64().expect("f64"));
+            assert_eq!(x.to_bits(), y.to_bits(), "{at}: {x} vs {y}");
+        }
+        (V::Array(x), V::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}");
+            for (i, (p, q)) in x.iter().zip(y).enumerate() {
+                same_bits(p, q, &format!("{at}[{i}]"));
+            }
+        }
+        (V::Object(x), V::Object(y)) => {
+            assert_eq!(
+                x.keys().collect::<Vec<_>>(),
+                y.keys().collect::<Vec<_>>(),
+                "{at}"
+            );
+            for (k, p) in x {
+                same_bits(p, &y[k], &format!("{at}.{k}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
+/// `"encoding": "f64"` is the JSON answer itself, every number bit for bit, in fewer
+/// bytes; `"encoding": "json"` is the default's bytes; any other encoding is refused.
+#[test]
+fn f64_encoding_is_the_json_answer() {
+    let srv = ServerProcess::start();
+    let fields = json!(["model", "frequency_hz", "response", "units", "verdict"]);
+    for (cmd, body) in [
+        ("response", json!({"freq": "20:2500:60", "fields": fields})),
+        (
+            "response",
+            json!({"model": "two-point", "freq": "20:2500:25"}),
+        ),
+        ("growth-map", json!({"freq": "20:2500:40", "ks": "20:40:5"})),
+        ("receptance", json!({"freq": "20:2500:12"})),
+        ("contact", json!({"set": {"contact.conformity": 33}})),
+    ] {
+        let plain = post(&srv.addr, cmd, &body);
+        assert_eq!(plain.status, 200, "{cmd}: {}", plain.text());
+        let mut b = body.clone();
+        b["encoding"] = json!("json");
+        let same = post(&srv.addr, cmd, &b);
+        assert_eq!(same.body, plain.body, "{cmd}: \"json\" is the default");
+        b["encoding"] = json!("f64");
+        let r = post(&srv.addr, cmd, &b);
+        assert_eq!(r.status, 200, "{cmd}: {}", r.text());
+        assert_eq!(
+            r.header("content-type"),
+            Some("application/x-wheelrail-f64")
+        );
+        let v = decode_f64(&r.body);
+        same_bits(&v, &plain.json(), cmd);
+        if cmd != "contact" {
+            assert!(r.body.len() < plain.body.len(), "{cmd}: fewer bytes");
+        }
+    }
+    let r = post(&srv.addr, "response", &json!({"encoding": "f32"}));
+    assert_eq!(r.status, 400);
+    assert_eq!(
+        r.json()["error"],
+        json!("encoding: `f32` is not known; allowed: json, f64")
+    );
+    // errors stay JSON
+    let r = post(
+        &srv.addr,
+        "response",
+        &json!({"encoding": "f64", "set": {"contact.conformity": 0.5}}),
+    );
+    assert_eq!(r.status, 400);
+    assert!(r.json()["error"].is_string());
+}

@@ -243,6 +243,12 @@ fn the_page_in_headless_chromium() {
     let after = d.exec("return window.wheelrail.plots.p_n.data[1]");
     assert!(before != after, "the P′ plot did not change with K");
     let fig2_ms = timings(&d, "fig2", n0);
+    // the page's redraws take the compact transfer (`"encoding": "f64"`, decoded to the
+    // same numbers: compared with the CLI's JSON below)
+    assert_eq!(
+        d.exec("return window.wheelrail.timings.fig2.at(-1).encoding"),
+        json!("f64")
+    );
 
     // 2. the plotted values equal the CLI's JSON for the same deck (to 1e-12: |z| in JS)
     let url = d
@@ -342,10 +348,12 @@ fn the_page_in_headless_chromium() {
         "map_fetch_median_ms": part("map", m0, "fetch_ms"),
         "map_draw_median_ms": part("map", m0, "draw_ms"),
         // the fetch split: body (request → whole answer), parse, server (its own time), bytes
+        "fig2_head_median_ms": part("fig2", n0, "head_ms"),
         "fig2_body_median_ms": part("fig2", n0, "body_ms"),
         "fig2_parse_median_ms": part("fig2", n0, "parse_ms"),
         "fig2_server_median_ms": part("fig2", n0, "server_ms"),
         "fig2_bytes": part("fig2", n0, "bytes"),
+        "map_head_median_ms": part("map", m0, "head_ms"),
         "map_body_median_ms": part("map", m0, "body_ms"),
         "map_parse_median_ms": part("map", m0, "parse_ms"),
         "map_server_median_ms": part("map", m0, "server_ms"),

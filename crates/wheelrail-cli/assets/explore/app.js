@@ -207,21 +207,66 @@
   function freqSpec() { return state.freq.start + ":" + state.freq.stop + ":" + state.freq.n; }
 
   // ---- requests: latest wins; one in flight per kind
-  // `t` (optional) receives the split of the request: body_ms (request sent -> whole answer
-  // received), parse_ms (answer -> object), server_ms (the server's own time, from its
+  // `t` (optional) receives the split of the request: head_ms (request sent -> answer's
+  // headers), body_ms (request sent -> whole answer received), parse_ms (answer -> object), server_ms (the server's own time, from its
   // Server-Timing header) and bytes (the answer's size).
+  // A body with "encoding": "f64" is answered as binary64 columns (decodeF64), errors as JSON.
   async function post(cmd, body, t) {
     const t0 = performance.now();
     const r = await fetch("/api/" + cmd, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
-    const text = await r.text();
-    const t1 = performance.now();
-    const j = JSON.parse(text);
+    const th = performance.now();
+    const binary = r.ok && (r.headers.get("Content-Type") || "").startsWith(F64_TYPE);
+    let j, t1, bytes;
+    if (binary) {
+      const buf = await r.arrayBuffer();
+      t1 = performance.now();
+      j = decodeF64(buf); bytes = buf.byteLength;
+    } else {
+      const text = await r.text();
+      t1 = performance.now();
+      j = JSON.parse(text); bytes = text.length;
+    }
     if (t) {
-      t.body_ms = t1 - t0; t.parse_ms = performance.now() - t1; t.bytes = text.length;
-      t.server_ms = serverMs(r);
+      t.head_ms = th - t0; t.body_ms = t1 - t0; t.parse_ms = performance.now() - t1; t.bytes = bytes;
+      t.server_ms = serverMs(r); t.encoding = binary ? "f64" : "json";
     }
     if (!r.ok) throw new Error(j.error || "HTTP " + r.status);
     return j;
+  }
+  // The API's "f64" encoding (crates/wheelrail-io outputs::f64_columns): u32 LE header
+  // length H, H bytes of JSON header, zero padding to a multiple of 8, then little-endian
+  // float64 values; the header is the answer with each array of floats replaced by
+  // {"$f64": OFFSET, "shape": [...]}. Decoded to the same nested arrays as the JSON answer,
+  // holding the same float64 values (bit for bit).
+  const F64_TYPE = "application/x-wheelrail-f64";
+  const LITTLE = new Uint8Array(new Float64Array([1]).buffer)[7] === 0x3f;
+  function decodeF64(buf) {
+    const dv = new DataView(buf);
+    const h = dv.getUint32(0, true);
+    const head = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 4, h)));
+    const start = Math.ceil((4 + h) / 8) * 8, n = (buf.byteLength - start) / 8;
+    let vals;
+    if (LITTLE) vals = new Float64Array(buf, start, n);
+    else { vals = new Float64Array(n); for (let i = 0; i < n; i++) vals[i] = dv.getFloat64(start + 8 * i, true); }
+    function nest(shape, d, o) {
+      const len = shape[d], a = new Array(len);
+      if (d === shape.length - 1) { for (let i = 0; i < len; i++) a[i] = vals[o + i]; return a; }
+      let w = 1;
+      for (let k = d + 1; k < shape.length; k++) w *= shape[k];
+      for (let i = 0; i < len; i++) a[i] = nest(shape, d + 1, o + i * w);
+      return a;
+    }
+    function build(v) {
+      if (Array.isArray(v)) return v.map(build);
+      if (v !== null && typeof v === "object") {
+        if ("$f64" in v) return nest(v.shape, 0, v["$f64"]);
+        const o = {};
+        for (const k of Object.keys(v)) o[k] = build(v[k]);
+        return o;
+      }
+      return v;
+    }
+    return build(head);
   }
   function serverMs(r) {
     const m = /dur=([0-9.]+)/.exec(r.headers.get("Server-Timing") || "");
@@ -261,9 +306,9 @@
     let resp;
     try {
       const tf = performance.now();
-      // the CLI's JSON, top-level keys the page draws only (the same numbers)
+      // the CLI's JSON, top-level keys the page draws only, as binary64 columns (the same numbers)
       const split = {};
-      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"] }, req), split);
+      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"], encoding: "f64" }, req), split);
       const tr = performance.now();
       showError("");
       W.lastResponse = resp; W.lastRequest = req;
@@ -293,7 +338,7 @@
     try {
       const tf = performance.now();
       const split = {};
-      const m = await post("growth-map", req, split);
+      const m = await post("growth-map", Object.assign({ encoding: "f64" }, req), split);
       const tr = performance.now();
       W.lastMap = m; jobs.map.key = key;
       drawMap();

@@ -18,7 +18,7 @@ pub mod wear;
 
 pub use contact::ContactSummary;
 pub use creep::{creep_json, law_json};
-pub use explore::{growth_map_json, schema_json};
+pub use explore::{f64_columns, growth_map_json, schema_json};
 pub use positions::{compute_positions, positions_csv, positions_json, PositionSet};
 pub use receptance::receptance_json;
 pub use response::{

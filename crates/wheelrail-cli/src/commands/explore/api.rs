@@ -8,6 +8,12 @@
 //! same keys and numbers, fewer of them: the page asks `response` for the combined
 //! series only, a third of the bytes; `response` does not even build the others). The
 //! answer is compact JSON (no indentation), the same values as the command line's text.
+//!
+//! `"encoding": "f64"` (any command, opt-in) answers the same value as a small JSON header
+//! and its arrays of floats as little-endian binary64 columns
+//! ([`wheelrail_io::outputs::f64_columns`], content type [`F64_CONTENT_TYPE`]): the very f64
+//! values the JSON text parses to, without printing and parsing them (the page's redraws).
+//! `"encoding": "json"` or none is the JSON answer, unchanged. Errors are JSON either way.
 
 use serde::Deserialize;
 use wheelrail::case::ContactModel;
@@ -16,6 +22,12 @@ use wheelrail_io::Deck;
 
 use crate::commands::FreqArgs;
 use crate::CliError;
+
+/// Content type of an `"encoding": "f64"` answer.
+pub const F64_CONTENT_TYPE: &str = "application/x-wheelrail-f64";
+
+/// The encodings of an answer (`"encoding"`): JSON text (the default) or binary64 columns.
+pub const ENCODINGS: [&str; 2] = ["json", "f64"];
 
 /// Largest frequency grid the server computes (points), so one request stays interactive.
 pub const MAX_FREQ_POINTS: usize = 20_000;
@@ -68,6 +80,8 @@ pub struct Request {
     pub ks: Option<String>,
     /// Keep only these top-level keys of the answer.
     pub fields: Option<Vec<String>>,
+    /// `"json"` (default) or `"f64"`: the answer's encoding ([`ENCODINGS`]).
+    pub encoding: Option<String>,
 }
 
 /// Which request fields each command reads (the others are refused, as the command line
@@ -112,15 +126,44 @@ fn present(r: &Request) -> Vec<&'static str> {
     add(r.max_freq_hz.is_some(), "max_freq_hz");
     add(r.ks.is_some(), "ks");
     add(r.fields.is_some(), "fields");
+    add(r.encoding.is_some(), "encoding");
     v
 }
 
-/// A successful answer: the JSON text and the deck's warnings (the command line's stderr
+/// The body of a successful answer.
+#[derive(Debug)]
+pub enum Body {
+    /// The command's JSON, exactly as `wheelrail … --json` prints it (without the newline),
+    /// compact.
+    Json(String),
+    /// The same value as binary64 columns (`"encoding": "f64"`).
+    F64(Vec<u8>),
+}
+
+impl Body {
+    /// The HTTP content type of this body.
+    pub fn content_type(&self) -> &'static str {
+        match self {
+            Body::Json(_) => "application/json; charset=utf-8",
+            Body::F64(_) => F64_CONTENT_TYPE,
+        }
+    }
+
+    /// The bytes of this body.
+    pub fn into_bytes(self) -> Vec<u8> {
+        match self {
+            Body::Json(t) => t.into_bytes(),
+            Body::F64(b) => b,
+        }
+    }
+}
+
+/// A successful answer: its body and the deck's warnings (the command line's stderr
 /// `warning:` lines).
 #[derive(Debug)]
 pub struct Answer {
-    /// The command's JSON, exactly as `wheelrail … --json` prints it (without the newline).
-    pub json: String,
+    /// The command's answer, in the requested encoding.
+    pub body: Body,
     /// Warnings about valid values that look like a unit slip.
     pub warnings: Vec<String>,
 }
@@ -185,13 +228,24 @@ pub fn handle(command: &str, body: &[u8]) -> Result<Answer, Failure> {
     let allowed = fields_of(command);
     if let Some(f) = present(&req)
         .into_iter()
-        .find(|f| !allowed.contains(f) && *f != "fields")
+        .find(|f| !allowed.contains(f) && *f != "fields" && *f != "encoding")
     {
         return Err(usage(format!(
             "`{f}` does not apply to `{command}`; allowed: {}",
             allowed.join(", ")
         )));
     }
+    let binary = match req.encoding.as_deref() {
+        None | Some("json") => false,
+        Some("f64") => true,
+        Some(other) => {
+            return Err(usage(format!(
+                "encoding: `{}` is not known; allowed: {}",
+                other.chars().take(40).collect::<String>(),
+                ENCODINGS.join(", ")
+            )))
+        }
+    };
     let deck = load_deck(&req)?;
     let warnings = deck.unit_slip_warnings();
     // `response` knows its keys before computing and builds only the requested ones
@@ -214,12 +268,14 @@ pub fn handle(command: &str, body: &[u8]) -> Result<Answer, Failure> {
         }
         map.retain(|k, _| keep.contains(k));
     }
-    Ok(Answer {
+    let body = if binary {
+        Body::F64(out::f64_columns(&v).map_err(Failure::from)?)
+    } else {
         // compact: the same keys and numbers as the command line's pretty text, a third
         // of the bytes (the indentation of one number per line is most of the pretty form)
-        json: out::json_compact(&v).map_err(Failure::from)?,
-        warnings,
-    })
+        Body::Json(out::json_compact(&v).map_err(Failure::from)?)
+    };
+    Ok(Answer { body, warnings })
 }
 
 /// HTTP 400 for a `fields` entry that is not a key of the command's JSON.

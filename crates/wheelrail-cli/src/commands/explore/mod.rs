@@ -257,9 +257,10 @@ fn serve(mut rq: tiny_http::Request, limiter: &Limiter) {
         let timing = format!("app;dur={:.2}", started.elapsed().as_secs_f64() * 1e3);
         match answer {
             Ok(Ok(a)) => {
-                let mut r = Response::from_data(a.json.into_bytes()).with_status_code(200);
+                let content_type = a.body.content_type();
+                let mut r = Response::from_data(a.body.into_bytes()).with_status_code(200);
                 for h in [
-                    header("Content-Type", JSON),
+                    header("Content-Type", content_type),
                     header("Cache-Control", "no-store"),
                     header("Server-Timing", &timing),
                 ]
