@@ -45,10 +45,7 @@ pub fn growth_map(
                 rotation_rad: p.rotation_rad,
             };
             match case.growth_kernel(&both) {
-                Some(kernel) => at
-                    .iter()
-                    .map(|f| Ok(kernel.w_w(f)?.re))
-                    .collect::<Result<Vec<f64>>>(),
+                Some(kernel) => kernel.re_w_w(&at),
                 None => rail
                     .iter()
                     .map(|r| Ok(case.solve(r, &[both])?[0].w_w.re))

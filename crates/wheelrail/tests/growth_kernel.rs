@@ -4,8 +4,11 @@
 //! another speed; and `growth_map` itself against the same, also where the kernel does not
 //! apply.
 
+use num_complex::Complex64;
 use wheelrail::case::{ContactModel, SinglePointCase};
 use wheelrail::coupling::single_point::{Input, KernelFrequency, Response};
+use wheelrail::numerics::laplace_s;
+use wheelrail::numerics::linalg::Lu;
 use wheelrail::params::{CouplingForm, FrequencyGrid, Model, RigidWheelset, Spacing, WheelModel};
 use wheelrail::study::growth_map;
 use wheelrail::track::receptance::{RailReceptance, Track};
@@ -191,6 +194,94 @@ fn two_point_map_is_the_response_w() {
                 rail.freq_hz,
                 z[j][i],
                 (wd + wp).re
+            );
+        }
+    }
+}
+
+/// W′ of the uncondensed loop: the pivoted 8 × 8 LU of `SinglePoint::system` (coupling.md
+/// §2.4), an implementation independent of the condensation (§2.7) and of the kernel (§2.9).
+fn w_uncondensed(case: &SinglePointCase, rail: &RailReceptance, inp: &Input) -> (Complex64, f64) {
+    let law = case.law(rail.freq_hz).expect("law");
+    let sys = case.system();
+    let s = laplace_s(rail.freq_hz);
+    let a = sys.system(s, &rail.reference_matrix(), &law);
+    let x = Lu::new(a).expect("regular").solve(&sys.rhs(inp));
+    let r = sys.response(s, x);
+    (r.w_w, scale(&r))
+}
+
+/// The kernel over the Fig. 7 grid (81 K × 200 f, 20–2500 Hz) against the uncondensed
+/// 8 × 8 LU, to 1e-12 of Σ|terms|; on the reference track every frequency takes the
+/// H_R⁻¹ form of §2.9 (the cancellation ratio of the lateral block is reported).
+#[test]
+fn kernel_equals_the_uncondensed_lu_on_the_fig7_grid() {
+    let m = Model::reference();
+    let fs = FrequencyGrid {
+        start_hz: 20.0,
+        stop_hz: 2500.0,
+        points: 200,
+        spacing: Spacing::Log,
+    }
+    .frequencies_hz();
+    let rails = Track::new(&m).expect("track").sweep(&fs).expect("sweep");
+    let at: Vec<KernelFrequency> = rails.iter().map(KernelFrequency::of).collect();
+    assert!(at.iter().all(KernelFrequency::uses_inverse), "H_R⁻¹ form");
+    let ratio = rails
+        .iter()
+        .map(|r| {
+            (r.h22 * r.h44 - r.h24 * r.h24).norm()
+                / (r.h22.norm() * r.h44.norm() + r.h24.norm_sqr())
+        })
+        .fold(f64::INFINITY, f64::min);
+    let mut worst = (0.0f64, 0.0, 0.0);
+    for j in 0..81 {
+        let mut mk = m;
+        mk.operating.conformity = 20.0 + j as f64;
+        let case = SinglePointCase::new(&mk, ContactModel::HighSpin).expect("case");
+        let inp = both(&case);
+        let kernel = case.growth_kernel(&inp).expect("kernel");
+        let re = kernel.re_w_w(&at).expect("kernel");
+        for (i, r) in rails.iter().enumerate() {
+            let (w, sc) = w_uncondensed(&case, r, &inp);
+            let y = kernel.w_w(&at[i]).expect("kernel");
+            assert_eq!(re[i].to_bits(), y.re.to_bits(), "re_w_w is w_w's real part");
+            let e = (w - y).norm() / sc;
+            if e > worst.0 {
+                worst = (e, mk.operating.conformity, r.freq_hz);
+            }
+        }
+    }
+    println!("kernel vs 8×8 LU: worst {worst:?}; smallest block ratio {ratio:.3e}");
+    assert!(worst.0 <= TOL, "worst relative difference {worst:?}");
+}
+
+/// Where the lateral–torsional block of H_R nearly cancels (a receptance made so, below
+/// `KernelFrequency::MIN_BLOCK_RATIO`), the kernel keeps the I − H_R G form and still
+/// equals the uncondensed LU; just above the ratio it takes the inverse form, also equal.
+#[test]
+fn kernel_keeps_the_direct_form_for_an_ill_conditioned_receptance() {
+    let m = Model::reference();
+    let rails = Track::new(&m)
+        .expect("track")
+        .sweep(&freqs(30))
+        .expect("sweep");
+    let case = SinglePointCase::new(&m, ContactModel::HighSpin).expect("case");
+    let inp = both(&case);
+    let kernel = case.growth_kernel(&inp).expect("kernel");
+    for r in &rails {
+        // H24² = H22 H44 (1 − ε): block ratio ≈ ε/2
+        for (eps, inverse) in [(1e-6, false), (1e-2, true)] {
+            let mut q = *r;
+            q.h24 = (r.h22 * r.h44 * (1.0 - eps)).sqrt();
+            let at = KernelFrequency::of(&q);
+            assert_eq!(at.uses_inverse(), inverse, "ε = {eps}, {} Hz", r.freq_hz);
+            let (w, sc) = w_uncondensed(&case, &q, &inp);
+            let y = kernel.w_w(&at).expect("kernel");
+            assert!(
+                (w - y).norm() <= TOL * sc,
+                "ε = {eps}, {} Hz: {y} vs {w}",
+                r.freq_hz
             );
         }
     }

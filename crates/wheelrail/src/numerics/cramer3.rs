@@ -31,45 +31,31 @@ impl Cramer3 {
     /// det C/(Π r_i Π c_j)), a test invariant under any scaling of rows and columns
     /// (`coupling.md` §2.8).
     pub fn new(c: &[[Complex64; 3]; 3]) -> Option<Self> {
-        // cofactors C̃_ij = (−1)^{i+j} M_ij, written out
-        let k00 = c[1][1] * c[2][2] - c[1][2] * c[2][1];
-        let k01 = c[1][2] * c[2][0] - c[1][0] * c[2][2];
-        let k02 = c[1][0] * c[2][1] - c[1][1] * c[2][0];
-        let k10 = c[0][2] * c[2][1] - c[0][1] * c[2][2];
-        let k11 = c[0][0] * c[2][2] - c[0][2] * c[2][0];
-        let k12 = c[0][1] * c[2][0] - c[0][0] * c[2][1];
-        let k20 = c[0][1] * c[1][2] - c[0][2] * c[1][1];
-        let k21 = c[0][2] * c[1][0] - c[0][0] * c[1][2];
-        let k22 = c[0][0] * c[1][1] - c[0][1] * c[1][0];
-        let det = c[0][0] * k00 + c[0][1] * k01 + c[0][2] * k02;
-        let d2 = det.norm_sqr();
-        // d2 is NaN or infinite for a non-finite entry (or an overflow)
-        if d2 == 0.0 || !d2.is_finite() {
-            return None;
-        }
-        let mag = c.map(|r| r.map(|v| v.norm_sqr()));
-        let row2 = mag.map(|r| r[0].max(r[1]).max(r[2]));
-        let rows = row2[0] * row2[1] * row2[2];
-        if !rows.is_finite() {
-            return None;
-        }
-        let tol2 = Self::TOLERANCE * Self::TOLERANCE;
-        // sufficient test first (every column scale is ≤ 1), the column scales only if needed
-        if d2 < tol2 * rows {
-            let col2 = [0, 1, 2].map(|j| {
-                (mag[0][j] / row2[0])
-                    .max(mag[1][j] / row2[1])
-                    .max(mag[2][j] / row2[2])
-            });
-            if d2 < tol2 * rows * (col2[0] * col2[1] * col2[2]) {
-                return None;
-            }
-        }
-        Some(Cramer3 {
-            adj: [[k00, k10, k20], [k01, k11, k21], [k02, k12, k22]],
+        let (adj, det) = adjugate(c);
+        regular(c, det).then(|| Cramer3 {
+            adj,
             det,
             inv_det: det.inv(),
         })
+    }
+
+    /// w·u for the solution u of C u = b, or `None` when C is refused as by
+    /// [`Cramer3::new`]: w·(adj(C) b)·(1/det C), the adjugate neither stored nor u formed
+    /// (the growth kernel, once per point of the map; `coupling.md` §2.9).
+    #[inline]
+    pub fn solve_dot(
+        c: &[[Complex64; 3]; 3],
+        w: &[Complex64; 3],
+        b: &[Complex64; 3],
+    ) -> Option<Complex64> {
+        let (a, det) = adjugate(c);
+        if !regular(c, det) {
+            return None;
+        }
+        let t0 = a[0][0] * b[0] + a[0][1] * b[1] + a[0][2] * b[2];
+        let t1 = a[1][0] * b[0] + a[1][1] * b[1] + a[1][2] * b[2];
+        let t2 = a[2][0] * b[0] + a[2][1] * b[1] + a[2][2] * b[2];
+        Some((w[0] * t0 + w[1] * t1 + w[2] * t2) * det.inv())
     }
 
     /// Solve C u = b: u = adj(C) b / det C.
@@ -82,6 +68,59 @@ impl Cramer3 {
     pub fn determinant(&self) -> Complex64 {
         self.det
     }
+}
+
+/// adj(C) (the transposed cofactor matrix, C̃_ij = (−1)^{i+j} M_ij written out) and det C.
+#[inline(always)]
+fn adjugate(c: &[[Complex64; 3]; 3]) -> ([[Complex64; 3]; 3], Complex64) {
+    let k00 = c[1][1] * c[2][2] - c[1][2] * c[2][1];
+    let k01 = c[1][2] * c[2][0] - c[1][0] * c[2][2];
+    let k02 = c[1][0] * c[2][1] - c[1][1] * c[2][0];
+    let k10 = c[0][2] * c[2][1] - c[0][1] * c[2][2];
+    let k11 = c[0][0] * c[2][2] - c[0][2] * c[2][0];
+    let k12 = c[0][1] * c[2][0] - c[0][0] * c[2][1];
+    let k20 = c[0][1] * c[1][2] - c[0][2] * c[1][1];
+    let k21 = c[0][2] * c[1][0] - c[0][0] * c[1][2];
+    let k22 = c[0][0] * c[1][1] - c[0][1] * c[1][0];
+    let det = c[0][0] * k00 + c[0][1] * k01 + c[0][2] * k02;
+    ([[k00, k10, k20], [k01, k11, k21], [k02, k12, k22]], det)
+}
+
+/// The singularity test of [`Cramer3::new`] for C and its determinant (`coupling.md` §2.8).
+#[inline(always)]
+fn regular(c: &[[Complex64; 3]; 3], det: Complex64) -> bool {
+    let d2 = det.norm_sqr();
+    // d2 is NaN or infinite for a non-finite entry (or an overflow)
+    if d2 == 0.0 || !d2.is_finite() {
+        return false;
+    }
+    // |c_ij|² and the row maxima, written out (`array::map` closures are not always
+    // inlined; this runs once per point of the growth map)
+    let mut mag = [[0.0; 3]; 3];
+    let mut row2 = [0.0; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            mag[i][j] = c[i][j].norm_sqr();
+        }
+        row2[i] = mag[i][0].max(mag[i][1]).max(mag[i][2]);
+    }
+    let rows = row2[0] * row2[1] * row2[2];
+    if !rows.is_finite() {
+        return false;
+    }
+    let tol2 = Cramer3::TOLERANCE * Cramer3::TOLERANCE;
+    // sufficient test first (every column scale is ≤ 1), the column scales only if needed
+    if d2 < tol2 * rows {
+        let col2 = [0, 1, 2].map(|j| {
+            (mag[0][j] / row2[0])
+                .max(mag[1][j] / row2[1])
+                .max(mag[2][j] / row2[2])
+        });
+        if d2 < tol2 * rows * (col2[0] * col2[1] * col2[2]) {
+            return false;
+        }
+    }
+    true
 }
 
 #[cfg(test)]
@@ -118,6 +157,11 @@ mod tests {
             assert!((x[k] - x0[k]).norm() < 1e-13, "{} vs {}", x[k], x0[k]);
             assert!((x[k] - y[k]).norm() < 1e-13);
         }
+        // w·u without u, against the dot of the LU's solution
+        let w = [c(0.3, -1.0), c(2.0, 0.5), c(-1.5, 0.25)];
+        let dot: Complex64 = (0..3).map(|k| w[k] * y[k]).sum();
+        let d = Cramer3::solve_dot(&a, &w, &b).expect("regular");
+        assert!((d - dot).norm() < 1e-13 * dot.norm(), "{d} vs {dot}");
         let (d1, d2) = (cr.determinant(), lu.determinant());
         assert!((d1 - d2).norm() < 1e-13 * d2.norm(), "{d1} vs {d2}");
     }
@@ -157,6 +201,8 @@ mod tests {
             for scale in [1e-30, 1.0, 1e30] {
                 let ms = m.map(|r| r.map(|v| v * scale));
                 assert_eq!(Cramer3::new(&ms).is_some(), ok, "ε = {eps}, scale {scale}");
+                let (w, b) = ([c(1.0, 0.0); 3], [c(0.0, 1.0); 3]);
+                assert_eq!(Cramer3::solve_dot(&ms, &w, &b).is_some(), ok, "solve_dot");
             }
         }
         let mut z = a;

@@ -1,7 +1,8 @@
 //! W′ alone for a frequency-independent law and the fixed wheel, affine in s: the kernel
 //! of the growth map (`docs/model/coupling.md` §2.9). Every matrix of the condensation
 //! (§2.7) is split into its parts from Ξ0 and from Ξ1 once per conformity and input; per
-//! frequency only C = I − H_R(G0 + sG1), one explicit 3×3 solve (§2.8) and one dot remain.
+//! frequency only C = H_R⁻¹ − (G0 + sG1) (or I − H_R(G0 + sG1) where H_R is ill
+//! conditioned), one explicit 3×3 solve (§2.8) and one dot remain.
 
 use num_complex::Complex64;
 
@@ -13,8 +14,9 @@ use crate::track::receptance::RailReceptance;
 use crate::{Error, Result};
 
 /// What the kernel needs of one frequency, shared by every conformity (computed once per
-/// frequency, outside the loop over K; `coupling.md` §2.9): ω = 2πf (s = iω, rad/s) and
-/// the entries of H_R = [[H22, 0, H24], [0, H33, 0], [H24, 0, H44]] (`reconstruction/track.md` §4.1).
+/// frequency, outside the loop over K; `coupling.md` §2.9): ω = 2πf (s = iω, rad/s), the
+/// entries of H_R = [[H22, 0, H24], [0, H33, 0], [H24, 0, H44]] (`reconstruction/track.md`
+/// §4.1) and, when H_R is well conditioned, those of its inverse Y = H_R⁻¹.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KernelFrequency {
     /// Frequency (Hz).
@@ -23,16 +25,44 @@ pub struct KernelFrequency {
     omega: f64,
     /// H22, H24, H33, H44.
     h: [Complex64; 4],
+    /// Y22, Y24, Y33, Y44 of Y = H_R⁻¹, or `None` when the lateral–torsional block loses
+    /// more than [`KernelFrequency::MIN_BLOCK_RATIO`] to cancellation (§2.9).
+    inv: Option<[Complex64; 4]>,
 }
 
 impl KernelFrequency {
-    /// The frequency of a rail receptance and its H_R entries.
+    /// Smallest |H22 H44 − H24²| / (|H22| |H44| + |H24|²) for which the kernel solves
+    /// (Y − G) u = F with Y = H_R⁻¹ instead of (I − H_R G) u = H_R F (`coupling.md` §2.9):
+    /// the inverse of the 2 × 2 block then carries at most ≈ 3 digits of cancellation.
+    pub const MIN_BLOCK_RATIO: f64 = 1e-3;
+
+    /// The frequency of a rail receptance, its H_R entries and, when H_R is well
+    /// conditioned, the entries of H_R⁻¹ (`coupling.md` §2.9).
     pub fn of(rail: &RailReceptance) -> Self {
+        let (h22, h24, h33, h44) = (rail.h22, rail.h24, rail.h33, rail.h44);
+        // the 2 × 2 block [[H22, H24], [H24, H44]] and the scalar H33 (track.md §4.1)
+        let det = h22 * h44 - h24 * h24;
+        let scale = h22.norm() * h44.norm() + h24.norm_sqr();
+        let inv = if det.norm() >= Self::MIN_BLOCK_RATIO * scale && h33.norm() > 0.0 {
+            let (id, i33) = (det.inv(), h33.inv());
+            let y = [h44 * id, -h24 * id, i33, h22 * id];
+            y.iter()
+                .all(|v| v.re.is_finite() && v.im.is_finite())
+                .then_some(y)
+        } else {
+            None
+        };
         KernelFrequency {
             freq_hz: rail.freq_hz,
             omega: laplace_s(rail.freq_hz).im,
-            h: [rail.h22, rail.h24, rail.h33, rail.h44],
+            h: [h22, h24, h33, h44],
+            inv,
         }
+    }
+
+    /// Whether the kernel uses H_R⁻¹ at this frequency (`coupling.md` §2.9; a diagnostic).
+    pub fn uses_inverse(&self) -> bool {
+        self.inv.is_some()
     }
 
     /// s·z for s = iω: (−ω Im z, ω Re z), the product without its zero real part.
@@ -172,30 +202,77 @@ impl SinglePoint {
     }
 }
 
+/// The error of a singular condensed system at `at` (that of [`SinglePoint::solve`]).
+fn singular(at: &KernelFrequency) -> Error {
+    Error::Singular {
+        what: "single-point closed loop",
+        freq_hz: at.freq_hz,
+    }
+}
+
 impl GrowthKernel {
     /// W′ (W) at one frequency (`coupling.md` §2.9).
     ///
     /// Errors: [`Error::Singular`] when the condensed 3×3 matrix is numerically singular
     /// ([`Cramer3::new`]), as [`SinglePoint::solve`].
     pub fn w_w(&self, at: &KernelFrequency) -> Result<Complex64> {
-        let [p0, p1] = &self.parts;
-        // G = G0 + sG1, then C = I − H_R G column by column
-        let g: [[Complex64; 3]; 3] =
-            core::array::from_fn(|i| core::array::from_fn(|c| p0.g[i][c] + at.s_times(p1.g[i][c])));
-        let mut cm = [[Z; 3]; 3];
-        for c in 0..3 {
-            let hg = at.h_times([g[0][c], g[1][c], g[2][c]]);
-            for i in 0..3 {
-                cm[i][c] = if i == c { re(1.0) - hg[i] } else { -hg[i] };
+        self.w_w_at(at).ok_or_else(|| singular(at))
+    }
+
+    /// Re W′ (W) at each frequency of `at`, in order (`coupling.md` §2.9).
+    ///
+    /// Errors: [`Error::Singular`] at the first frequency whose condensed 3×3 matrix is
+    /// numerically singular, as [`GrowthKernel::w_w`].
+    pub fn re_w_w(&self, at: &[KernelFrequency]) -> Result<Vec<f64>> {
+        let mut out = Vec::with_capacity(at.len());
+        for f in at {
+            match self.w_w_at(f) {
+                Some(w) => out.push(w.re),
+                None => return Err(singular(f)),
             }
         }
-        let cr = Cramer3::new(&cm).ok_or(Error::Singular {
-            what: "single-point closed loop",
-            freq_hz: at.freq_hz,
-        })?;
-        let f = [0, 1, 2].map(|i| p0.f[i] + at.s_times(p1.f[i]));
-        let u = cr.solve(&at.h_times(f));
-        let w = [0, 1, 2].map(|c| p0.w[c] + at.s_times(p1.w[c]));
-        Ok(w[0] * u[0] + w[1] * u[1] + w[2] * u[2] + p0.c + at.s_times(p1.c))
+        Ok(out)
+    }
+
+    /// W′ at one frequency, `None` for a singular system (§2.8–2.9).
+    #[inline]
+    fn w_w_at(&self, at: &KernelFrequency) -> Option<Complex64> {
+        let [p0, p1] = &self.parts;
+        // G = G0 + sG1 and F = F0 + sF1 (plain loops: `array::map`/`from_fn` closures are
+        // not always inlined, and this runs once per point of the map)
+        let mut g = [[Z; 3]; 3];
+        let mut f = [Z; 3];
+        let mut w = [Z; 3];
+        for i in 0..3 {
+            for c in 0..3 {
+                g[i][c] = p0.g[i][c] + at.s_times(p1.g[i][c]);
+            }
+            f[i] = p0.f[i] + at.s_times(p1.f[i]);
+            w[i] = p0.w[i] + at.s_times(p1.w[i]);
+        }
+        let mut cm = [[Z; 3]; 3];
+        let b = match at.inv {
+            // (Y − G) u = F, Y = H_R⁻¹: the rows of (I − H_R G) u = H_R F multiplied by Y
+            Some([y22, y24, y33, y44]) => {
+                let y = [[y22, Z, y24], [Z, y33, Z], [y24, Z, y44]];
+                for i in 0..3 {
+                    for c in 0..3 {
+                        cm[i][c] = y[i][c] - g[i][c];
+                    }
+                }
+                f
+            }
+            // C = I − H_R G column by column, b = H_R F
+            None => {
+                for c in 0..3 {
+                    let hg = at.h_times([g[0][c], g[1][c], g[2][c]]);
+                    for i in 0..3 {
+                        cm[i][c] = if i == c { re(1.0) - hg[i] } else { -hg[i] };
+                    }
+                }
+                at.h_times(f)
+            }
+        };
+        Some(Cramer3::solve_dot(&cm, &w, &b)? + p0.c + at.s_times(p1.c))
     }
 }
