@@ -40,7 +40,7 @@ impl KernelFrequency {
     /// conditioned, the entries of H_R⁻¹ (`coupling.md` §2.9).
     pub fn of(rail: &RailReceptance) -> Self {
         let (h22, h24, h33, h44) = (rail.h22, rail.h24, rail.h33, rail.h44);
-        // the 2 × 2 block [[H22, H24], [H24, H44]] and the scalar H33 (track.md §4.1)
+        // the 2 × 2 block [[H22, H24], [H24, H44]] and the scalar H33 (`reconstruction/track.md` §4.1)
         let det = h22 * h44 - h24 * h24;
         let scale = h22.norm() * h44.norm() + h24.norm_sqr();
         let inv = if det.norm() >= Self::MIN_BLOCK_RATIO * scale && h33.norm() > 0.0 {
