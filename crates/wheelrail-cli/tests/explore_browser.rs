@@ -225,7 +225,10 @@ fn the_page_in_headless_chromium() {
     let _ = std::fs::remove_dir_all(&profile);
     let srv = ServerProcess::start();
     let d = Driver::start(&profile);
-    d.call("POST", &d.s("/url"), Some(json!({"url": srv.url()})));
+    // WHEELRAIL_EXPLORE_ENCODING=json: the page's JSON transfer, to compare the timings
+    let encoding = std::env::var("WHEELRAIL_EXPLORE_ENCODING").unwrap_or("f64".into());
+    let page = format!("{}?encoding={encoding}", srv.url());
+    d.call("POST", &d.s("/url"), Some(json!({ "url": page })));
     d.wait(IDLE, "the first drawing");
 
     // 1. move the K slider (keyboard: 10 × ArrowRight, 0.5 each: K 51 → 56); the plot changes
@@ -247,7 +250,7 @@ fn the_page_in_headless_chromium() {
     // same numbers: compared with the CLI's JSON below)
     assert_eq!(
         d.exec("return window.wheelrail.timings.fig2.at(-1).encoding"),
-        json!("f64")
+        json!(encoding)
     );
 
     // 2. the plotted values equal the CLI's JSON for the same deck (to 1e-12: |z| in JS)
@@ -358,6 +361,7 @@ fn the_page_in_headless_chromium() {
         "map_parse_median_ms": part("map", m0, "parse_ms"),
         "map_server_median_ms": part("map", m0, "server_ms"),
         "map_bytes": part("map", m0, "bytes"),
+        "encoding": encoding,
         "profile": if cfg!(debug_assertions) { "dev" } else { "release" },
     });
     std::fs::write(out.join("timings.json"), report.to_string()).expect("write timings");

@@ -186,6 +186,8 @@
     const q = new URLSearchParams(location.search);
     for (const [k, v] of q) {
       if (k === "model") state.model = v;
+      // a measurement knob, not a view: the redraws' transfer, "f64" (default) or "json"
+      else if (k === "encoding" && (v === "json" || v === "f64")) transfer = v;
       else if (k === "freq") {
         const p = v.split(":").map(Number);
         if (p.length === 3 && p.every(isFinite)) state.freq = { start: p[0], stop: p[1], n: p[2] };
@@ -239,6 +241,7 @@
   // {"$f64": OFFSET, "shape": [...]}. Decoded to the same nested arrays as the JSON answer,
   // holding the same float64 values (bit for bit).
   const F64_TYPE = "application/x-wheelrail-f64";
+  let transfer = "f64"; // `?encoding=json` in the URL: the JSON answers (to compare timings)
   const LITTLE = new Uint8Array(new Float64Array([1]).buffer)[7] === 0x3f;
   function decodeF64(buf) {
     const dv = new DataView(buf);
@@ -308,7 +311,7 @@
       const tf = performance.now();
       // the CLI's JSON, top-level keys the page draws only, as binary64 columns (the same numbers)
       const split = {};
-      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"], encoding: "f64" }, req), split);
+      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"], encoding: transfer }, req), split);
       const tr = performance.now();
       showError("");
       W.lastResponse = resp; W.lastRequest = req;
@@ -338,7 +341,7 @@
     try {
       const tf = performance.now();
       const split = {};
-      const m = await post("growth-map", Object.assign({ encoding: "f64" }, req), split);
+      const m = await post("growth-map", Object.assign({ encoding: transfer }, req), split);
       const tr = performance.now();
       W.lastMap = m; jobs.map.key = key;
       drawMap();
