@@ -186,6 +186,8 @@
     const q = new URLSearchParams(location.search);
     for (const [k, v] of q) {
       if (k === "model") state.model = v;
+      // a measurement knob, not a view: the redraws' transfer, "f64" (default) or "json"
+      else if (k === "encoding" && (v === "json" || v === "f64")) transfer = v;
       else if (k === "freq") {
         const p = v.split(":").map(Number);
         if (p.length === 3 && p.every(isFinite)) state.freq = { start: p[0], stop: p[1], n: p[2] };
@@ -207,11 +209,71 @@
   function freqSpec() { return state.freq.start + ":" + state.freq.stop + ":" + state.freq.n; }
 
   // ---- requests: latest wins; one in flight per kind
-  async function post(cmd, body) {
+  // `t` (optional) receives the split of the request: head_ms (request sent -> answer's
+  // headers), body_ms (request sent -> whole answer received), parse_ms (answer -> object), server_ms (the server's own time, from its
+  // Server-Timing header) and bytes (the answer's size).
+  // A body with "encoding": "f64" is answered as binary64 columns (decodeF64), errors as JSON.
+  async function post(cmd, body, t) {
+    const t0 = performance.now();
     const r = await fetch("/api/" + cmd, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
-    const j = await r.json();
+    const th = performance.now();
+    const binary = r.ok && (r.headers.get("Content-Type") || "").startsWith(F64_TYPE);
+    let j, t1, bytes;
+    if (binary) {
+      const buf = await r.arrayBuffer();
+      t1 = performance.now();
+      j = decodeF64(buf); bytes = buf.byteLength;
+    } else {
+      const text = await r.text();
+      t1 = performance.now();
+      j = JSON.parse(text); bytes = text.length;
+    }
+    if (t) {
+      t.head_ms = th - t0; t.body_ms = t1 - t0; t.parse_ms = performance.now() - t1; t.bytes = bytes;
+      t.server_ms = serverMs(r); t.encoding = binary ? "f64" : "json";
+    }
     if (!r.ok) throw new Error(j.error || "HTTP " + r.status);
     return j;
+  }
+  // The API's "f64" encoding (crates/wheelrail-io outputs::f64_columns): u32 LE header
+  // length H, H bytes of JSON header, zero padding to a multiple of 8, then little-endian
+  // float64 values; the header is the answer with each array of floats replaced by
+  // {"$f64": OFFSET, "shape": [...]}. Decoded to the same nested arrays as the JSON answer,
+  // holding the same float64 values (bit for bit).
+  const F64_TYPE = "application/x-wheelrail-f64";
+  let transfer = "f64"; // `?encoding=json` in the URL: the JSON answers (to compare timings)
+  const LITTLE = new Uint8Array(new Float64Array([1]).buffer)[7] === 0x3f;
+  function decodeF64(buf) {
+    const dv = new DataView(buf);
+    const h = dv.getUint32(0, true);
+    const head = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 4, h)));
+    const start = Math.ceil((4 + h) / 8) * 8, n = (buf.byteLength - start) / 8;
+    let vals;
+    if (LITTLE) vals = new Float64Array(buf, start, n);
+    else { vals = new Float64Array(n); for (let i = 0; i < n; i++) vals[i] = dv.getFloat64(start + 8 * i, true); }
+    function nest(shape, d, o) {
+      const len = shape[d], a = new Array(len);
+      if (d === shape.length - 1) { for (let i = 0; i < len; i++) a[i] = vals[o + i]; return a; }
+      let w = 1;
+      for (let k = d + 1; k < shape.length; k++) w *= shape[k];
+      for (let i = 0; i < len; i++) a[i] = nest(shape, d + 1, o + i * w);
+      return a;
+    }
+    function build(v) {
+      if (Array.isArray(v)) return v.map(build);
+      if (v !== null && typeof v === "object") {
+        if ("$f64" in v) return nest(v.shape, 0, v["$f64"]);
+        const o = {};
+        for (const k of Object.keys(v)) o[k] = build(v[k]);
+        return o;
+      }
+      return v;
+    }
+    return build(head);
+  }
+  function serverMs(r) {
+    const m = /dur=([0-9.]+)/.exec(r.headers.get("Server-Timing") || "");
+    return m ? Number(m[1]) : null;
   }
   const jobs = {
     fig2: { busy: false, again: false, t0: 0, run: runFig2 },
@@ -247,15 +309,16 @@
     let resp;
     try {
       const tf = performance.now();
-      // the CLI's JSON, top-level keys the page draws only (the same numbers)
-      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"] }, req));
+      // the CLI's JSON, top-level keys the page draws only, as binary64 columns (the same numbers)
+      const split = {};
+      resp = await post("response", Object.assign({ fields: ["model", "frequency_hz", "response", "units", "verdict"], encoding: transfer }, req), split);
       const tr = performance.now();
       showError("");
       W.lastResponse = resp; W.lastRequest = req;
       drawFig2(resp);
       await Promise.resolve(); // uPlot commits its redraw in a microtask
       const t1 = performance.now();
-      W.timings.fig2.push({ total_ms: t1 - t0, wait_ms: tf - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: resp.frequency_hz.length });
+      W.timings.fig2.push(Object.assign({ total_ms: t1 - t0, wait_ms: tf - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: resp.frequency_hz.length }, split));
       W.ready.fig2 = true;
       $("status").textContent = "response redrawn in " + (t1 - t0).toFixed(1) + " ms (" + resp.frequency_hz.length + " frequencies)";
       post("deck-toml", { set: req.set }).then((d) => { $("deck-toml").textContent = d.toml; W.toml = d.toml; }, () => {});
@@ -277,12 +340,13 @@
     const key = JSON.stringify(req);
     try {
       const tf = performance.now();
-      const m = await post("growth-map", req);
+      const split = {};
+      const m = await post("growth-map", Object.assign({ encoding: transfer }, req), split);
       const tr = performance.now();
       W.lastMap = m; jobs.map.key = key;
       drawMap();
       const t1 = performance.now();
-      W.timings.map.push({ total_ms: t1 - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: m.frequency_hz.length * m.conformity.length });
+      W.timings.map.push(Object.assign({ total_ms: t1 - t0, fetch_ms: tr - tf, draw_ms: t1 - tr, points: m.frequency_hz.length * m.conformity.length }, split));
       W.ready.map = true;
     } catch (e) {
       showError(e.message);
