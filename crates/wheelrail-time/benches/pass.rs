@@ -27,7 +27,8 @@ fn bench(c: &mut Criterion) {
     // FASTSIM in the forms of time_domain.md §3.5 g (the default `Flat`, and `Strips` in
     // parallel) and in the former one (§3.5 f), for a before/after in the same run;
     // `fastsim_50x50_merged`: the merged step of §3.5 h; `_corrected`: the default form
-    // with the `Corrected` iteration of §4.1.
+    // with the `Corrected` iteration of §4.1; `_fused`: the form of §3.5 i, with the chord
+    // iteration and with the single evaluation and state shift (`Linearised`, §4.1).
     let fastsim = LawKind::Fastsim { nx: 50, ny: 50 };
     for (name, law, fastsim_form, single) in [
         (
@@ -53,6 +54,18 @@ fn bench(c: &mut Criterion) {
             fastsim,
             FastsimForm::Flat,
             FastsimIteration::Corrected,
+        ),
+        (
+            "fastsim_50x50_fused",
+            fastsim,
+            FastsimForm::Fused,
+            FastsimIteration::Chord,
+        ),
+        (
+            "fastsim_50x50_fused_linearised",
+            fastsim,
+            FastsimForm::Fused,
+            FastsimIteration::Linearised,
         ),
         (
             "fastsim_50x50_parallel_strips",

@@ -2,8 +2,8 @@
 //! `valgrind --tool=callgrind --toggle-collect='*measured*' target/release/examples/fastsim_cost fastsim 0.02`:
 //! a pass over the benchmark's broadband roughness (`benches/pass.rs`), continuous track,
 //! 10 µs step, with the law `fastsim` (50 × 50) or `full-slip`, for the given simulated time
-//! (s), and for FASTSIM the form `flat` (default), `strips`, `buffered`, `substeps` or
-//! `merged` (time_domain.md §3.5 f, g, h) as the third argument and the iteration `linearised`
+//! (s), and for FASTSIM the form `flat` (default), `strips`, `buffered`, `substeps`,
+//! `merged` or `fused` (time_domain.md §3.5 f, g, h, i) as the third argument and the iteration `linearised`
 //! or `corrected` (§4.1; default the chord iteration) as the fourth; prints the number of steps, the mean iterations and the
 //! last contact force so nothing is optimised away.
 use std::ops::ControlFlow;
@@ -36,6 +36,7 @@ fn main() -> Result<()> {
         Some("substeps") => FastsimForm::Substeps,
         Some("strips") => FastsimForm::Strips,
         Some("merged") => FastsimForm::Merged,
+        Some("fused") => FastsimForm::Fused,
         _ => FastsimForm::Flat,
     };
     let single = match std::env::args().nth(4).as_deref() {

@@ -8,7 +8,9 @@ use num_complex::Complex64 as C;
 use serde::{Deserialize, Serialize};
 use wheelrail::Model;
 
-use crate::creep::{CreepInput, CreepOutput, FastsimForm, Friction, Law, LawKind, LawState};
+use crate::creep::{
+    CreepInput, CreepOutput, FastsimForm, Friction, Law, LawKind, LawState, Sensitivity,
+};
 use crate::error::{positive, Error, Result};
 use crate::geometry::{CentreDistance, Contact, Kinematics};
 use crate::rail::{RailFit, RailState, RailStepper};
@@ -323,6 +325,10 @@ struct Eval {
     d_xi_v: [f64; 3],
     out: CreepOutput,
     state: LawState,
+    /// The law input and, for the single evaluation's state shift, the law's sensitivity
+    /// (time_domain.md §4.1).
+    input: CreepInput,
+    sens: Option<Sensitivity>,
     loads: [f64; 3],
     u: [f64; 3],
     v: [f64; 3],
@@ -504,6 +510,7 @@ impl Pass {
         kick: f64,
         jacobian: bool,
         lin: Option<&Eval>,
+        sensitivity: bool,
     ) -> Result<Eval> {
         let g = &free.compliance;
         let gv = &free.admittance;
@@ -519,8 +526,10 @@ impl Pass {
         let (p, dp) = self.contact.normal_force(kin.delta_m);
         let creep = self.contact.creepages(&kin, v);
         let input = self.contact.creep_input(p, creep.xi);
-        let (out, state) = match lin {
-            None => self.law.evaluate(&st.law, &input, self.step_s, jacobian)?,
+        let (out, state, sens) = match lin {
+            None => self
+                .law
+                .evaluate_with(&st.law, &input, self.step_s, jacobian, sensitivity)?,
             Some(e0) => {
                 // The law linearised at the predictor's evaluation e0 (§4.1 "Single
                 // evaluation"): Q = Q0 + ∂Q/∂ξ (ξ − ξ0) + ∂Q/∂P (P − P0), its state.
@@ -532,7 +541,7 @@ impl Pass {
                         + e0.out.d_load[r] * (p - e0.p);
                 }
                 // the state is e0's, moved in by the caller when the step is accepted
-                (out, LawState::None)
+                (out, LawState::None, None)
             }
         };
         let mut loads = self.contact.rail_loads(p, out.q[1], &kin);
@@ -546,6 +555,8 @@ impl Pass {
             d_xi_v: creep.d_velocity,
             out,
             state,
+            input,
+            sens,
             loads,
             u,
             v,
@@ -654,7 +665,7 @@ impl Pass {
             if moved.is_nan() || moved > limit {
                 return Ok(None);
             }
-            let el = self.eval(st, free, f, rough, kick, false, Some(e0))?;
+            let el = self.eval(st, free, f, rough, kick, false, Some(e0), false)?;
             if el.p <= 0.0 {
                 return Ok(None);
             }
@@ -702,7 +713,8 @@ impl Pass {
             let single = chord && k >= 2 && iteration != FastsimIteration::Chord;
             let e = loop {
                 let want_jac = !chord || it == 0;
-                let e = self.eval(st, &free, f, rough, kick, want_jac, None)?;
+                let want_sens = single && it == 0 && iteration == FastsimIteration::Linearised;
+                let e = self.eval(st, &free, f, rough, kick, want_jac, None, want_sens)?;
                 let r = [0, 1, 2].map(|i| f[i] - (e.loads[i] - self.f0[i]));
                 let rn = (0..3).map(|i| (r[i] * scale[i]).abs()).fold(0.0, f64::max);
                 it += 1;
@@ -716,9 +728,14 @@ impl Pass {
                         f = fl;
                         if iteration == FastsimIteration::Corrected {
                             it += 1;
-                            break self.eval(st, &free, f, rough, kick, false, None)?;
+                            break self.eval(st, &free, f, rough, kick, false, None, false)?;
                         }
-                        el.state = e.state;
+                        // The predictor's state, moved to the solution along the linearised
+                        // law where the form gives its sensitivity (§3.5 i, §4.1).
+                        el.state = match &e.sens {
+                            Some(sens) => self.law.shift_state(&e.state, sens, &el.input),
+                            None => e.state,
+                        };
                         break el;
                     }
                 }

@@ -15,7 +15,7 @@ mod fastsim;
 mod full_slip;
 mod lag;
 
-pub use fastsim::FastsimState;
+pub use fastsim::{FastsimState, Sensitivity};
 pub use full_slip::FullSlipTable;
 
 /// Friction coefficient as a function of the sliding speed (time_domain.md §3.5 d).
@@ -154,6 +154,10 @@ pub enum FastsimForm {
     /// rounding) unless a path slips at an inner sub-step and ends below 0.9 of the bound
     /// (measured: to 1e-12 on the benchmark's pass, §3.5 h).
     Merged,
+    /// As `Flat`, with the last sub-step fused with the sums and the Jacobian (one pass over
+    /// the final patch, the Jacobian as moments), the new state written once, and the
+    /// per-cell data of the single evaluation's state shift (§3.5 i, §4.1).
+    Fused,
 }
 
 /// The law names [`LawKind::from_name`] accepts.
@@ -332,6 +336,43 @@ impl Law {
         step_s: f64,
         jacobian: bool,
     ) -> Result<(CreepOutput, LawState)> {
+        self.evaluate_with(state, input, step_s, jacobian, false)
+            .map(|(o, s, _)| (o, s))
+    }
+
+    /// As [`Law::evaluate`], and for FASTSIM in the `Fused` form (time_domain.md §3.5 i) the
+    /// [`Sensitivity`] that [`Law::shift_state`] needs to move the returned state to a
+    /// nearby input (the single evaluation of §4.1); `None` for the other laws and forms and
+    /// for a step that falls back on the sub-step reference.
+    pub fn evaluate_with_sensitivity(
+        &self,
+        state: &LawState,
+        input: &CreepInput,
+        step_s: f64,
+        jacobian: bool,
+    ) -> Result<(CreepOutput, LawState, Option<Sensitivity>)> {
+        self.evaluate_with(state, input, step_s, jacobian, true)
+    }
+
+    /// The state `state` returned with `sens` by [`Law::evaluate_with_sensitivity`] moved to
+    /// the input `to` along the law linearised at the evaluation's input (time_domain.md
+    /// §3.5 i, §4.1): the forces of the moved state are the linearised forces Q + ∂Q/∂ξ δξ +
+    /// ∂Q/∂P δP of that evaluation (to rounding). Other states are returned unchanged.
+    pub fn shift_state(&self, state: &LawState, sens: &Sensitivity, to: &CreepInput) -> LawState {
+        match state {
+            LawState::Fastsim(s) => LawState::Fastsim(self.fastsim_shift(s, sens, to)),
+            other => other.clone(),
+        }
+    }
+
+    pub(crate) fn evaluate_with(
+        &self,
+        state: &LawState,
+        input: &CreepInput,
+        step_s: f64,
+        jacobian: bool,
+        sensitivity: bool,
+    ) -> Result<(CreepOutput, LawState, Option<Sensitivity>)> {
         let p = input.load_n;
         if p <= 0.0 {
             // Loss of contact: no forces; relaxation state reset, tractions released.
@@ -343,27 +384,31 @@ impl Law {
                 },
                 LawState::Fastsim(s) => LawState::Fastsim(s.released(input)),
             };
-            return Ok((zero_out(self.friction.mu(0.0).0), st));
+            return Ok((zero_out(self.friction.mu(0.0).0), st, None));
         }
         match (self.kind, state) {
-            (LawKind::FullSlip { .. }, _) => Ok((self.full_slip(input)?, LawState::None)),
+            (LawKind::FullSlip { .. }, _) => Ok((self.full_slip(input)?, LawState::None, None)),
             (
                 LawKind::KalkerLag {
                     relaxation_length_over_a,
                     saturation_scaled,
                 },
                 LawState::Lag { relaxed, last },
-            ) => Ok(self.kalker_lag(
-                input,
-                relaxed,
-                last,
-                relaxation_length_over_a,
-                saturation_scaled,
-                step_s,
-            )),
+            ) => {
+                let (o, s) = self.kalker_lag(
+                    input,
+                    relaxed,
+                    last,
+                    relaxation_length_over_a,
+                    saturation_scaled,
+                    step_s,
+                );
+                Ok((o, s, None))
+            }
             (LawKind::Fastsim { .. }, LawState::Fastsim(s)) => {
-                let (o, s) = self.fastsim(s, input, step_s, jacobian, self.fastsim_form)?;
-                Ok((o, LawState::Fastsim(s)))
+                let (o, s, sens) =
+                    self.fastsim(s, input, step_s, jacobian, self.fastsim_form, sensitivity)?;
+                Ok((o, LawState::Fastsim(s), sens))
             }
             _ => Err(Error::InvalidParameter {
                 name: "law state",

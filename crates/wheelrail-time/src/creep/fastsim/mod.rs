@@ -305,6 +305,187 @@ impl Law {
     }
 }
 
+/// What the state shift of the single evaluation needs from one FASTSIM evaluation
+/// (time_domain.md §3.5 i, §4.1): per cell of the final patch the projection factor g
+/// (slip) or a stick mark, per strip the final patch and its bulk range, and the
+/// evaluation's constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sensitivity {
+    g: Vec<f64>,
+    ranges: Vec<[isize; 4]>,
+    /// Per strip, the patch [lo, hi] at t_k, k = 0 … m (strip-major), and a at t_k.
+    patches: Vec<[isize; 2]>,
+    a_sub: Vec<f64>,
+    input: CreepInput,
+    cells: usize,
+    l: (f64, f64, f64),
+    fup: f64,
+    mu: f64,
+    dmu: f64,
+    nxy: f64,
+    v: f64,
+}
+
+impl Sensitivity {
+    #[cfg(test)]
+    pub(super) fn g_at(&self, k: usize) -> f64 {
+        self.g[k]
+    }
+}
+
+impl Law {
+    /// The state `st` computed at input `sens.input` moved to the input `to` along the law
+    /// linearised there (time_domain.md §3.5 i, §4.1): each cell of the final patch by
+    /// dτ = (∂τ/∂ξ) δξ + (∂τ/∂P) δP with the per-cell derivatives whose sums are the
+    /// evaluation's Jacobian (stick: −F ∂w/∂ξ; slip: projected, with the falling-friction and
+    /// load terms), so that the forces of the shifted state are the linearised forces; the
+    /// state's last input becomes `to`.
+    pub(in crate::creep) fn fastsim_shift(
+        &self,
+        st: &FastsimState,
+        sens: &Sensitivity,
+        to: &CreepInput,
+    ) -> FastsimState {
+        let mut out = st.clone();
+        out.last = *to;
+        let n = sens.cells;
+        if n != st.cells || sens.ranges.len() != st.ny || !(sens.input.load_n > 0.0) {
+            return out;
+        }
+        let from = &sens.input;
+        let d = [0, 1, 2].map(|i| to.xi[i] - from.xi[i]);
+        let (l1, l2, l3) = sens.l;
+        let (il1, il2, il3) = (1.0 / l1, 1.0 / l2, 1.0 / l3);
+        // the slipping cells' scalar factors, dτ ∥ τ: the load through the bound μ p_z with
+        // a, b ∝ P^{1/3} (below, per cell), and the falling friction
+        let dlnp = (to.load_n - from.load_n) / from.load_n;
+        let mut radial = 0.0;
+        if sens.dmu != 0.0 && sens.nxy > 0.0 {
+            for c in 0..2 {
+                radial += sens.dmu * sens.v * from.xi[c] / (sens.nxy * sens.mu) * d[c];
+            }
+        }
+        let [an, bn] = from.semi_axes_m;
+        let dx = st.dx_m;
+        let ny = st.ny;
+        // the entry value at `to` of cell i on strip j (time_domain.md §3.5 c)
+        let (t1, t2, t3) = flexibilities(self, to.semi_axes_m[0], to.semi_axes_m[1]);
+        let mu_to = self
+            .friction
+            .mu(self.speed_m_s * to.xi[0].hypot(to.xi[1]))
+            .0;
+        let [at, bt] = to.semi_axes_m;
+        let pz_to = 2.0 * to.load_n / (std::f64::consts::PI * at * bt);
+        let entry = |j: usize, i: isize| {
+            let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
+            let x = (n as f64 / 2.0 - i as f64 - 0.5) * dx;
+            let len = at * (1.0 - eta * eta).sqrt() - x;
+            let wx = to.xi[0] / t1 - to.xi[2] * bt * eta / t3;
+            let wy = to.xi[1] / t2 + to.xi[2] * x / t3;
+            let bound = (mu_to * pz_to * (1.0 - eta * eta - x * x / (at * at))).max(0.0);
+            let (ttx, tty) = (-len * wx, -len * wy);
+            let nt = ttx.hypot(tty);
+            if nt > bound {
+                (ttx * bound / nt, tty * bound / nt)
+            } else {
+                (ttx, tty)
+            }
+        };
+        for (j, r) in sens.ranges.iter().enumerate() {
+            let entry_at = |i: isize| entry(j, i);
+            let [lo, hi, u0, u1] = *r;
+            if lo > hi {
+                continue;
+            }
+            let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
+            let ajn = an * (1.0 - eta * eta).sqrt();
+            let yn = bn * eta;
+            let row = j * n;
+            let root = (1.0 - eta * eta).sqrt();
+            let m = sens.a_sub.len() - 1;
+            let patch = &sens.patches[j * (m + 1)..(j + 1) * (m + 1)];
+            let inside = |k: usize, c: isize| c >= patch[k][0] && c <= patch[k][1];
+            let hdx = 0.5 * dx;
+            let xc = |c: isize| (n as f64 / 2.0 - c as f64 - 0.5) * dx;
+            for i in lo..=hi {
+                let iu = i as usize;
+                // ∂τ_trial/∂ξ_{n+1} along the material path of cell i (stick): the entry
+                // term at t_ke (weight k_e/m) and the trapezoid increments after it (weights
+                // (k−1)/m, k/m at the path's positions): −(F ∂w/∂ξ at the F-weighted mean x)
+                let (mut f, mut fx) = (0.0, 0.0);
+                let mut c = i;
+                let mut k = m;
+                loop {
+                    let x = xc(c);
+                    let kf = k as f64 / m as f64;
+                    if k >= 1 && c >= 1 && inside(k - 1, c - 1) {
+                        let w_new = hdx * kf;
+                        let w_old = hdx * (k - 1) as f64 / m as f64;
+                        f += w_new + w_old;
+                        fx += w_new * x + w_old * (x + dx);
+                        c -= 1;
+                        k -= 1;
+                        if k == 0 {
+                            break;
+                        }
+                    } else {
+                        let len = sens.a_sub[k] * root - x;
+                        f += len * kf;
+                        fx += len * kf * x;
+                        break;
+                    }
+                }
+                let _ = (u0, u1, ajn);
+                let (ux, uy) = (
+                    -(f * d[0] * il1 - f * d[2] * yn * il3),
+                    -(f * d[1] * il2 + fx * d[2] * il3),
+                );
+                let g = sens.g[row + iu];
+                let (tx, ty) = (st.tx[row + iu], st.ty[row + iu]);
+                let (dtx, dty) = if g < 0.0 {
+                    (ux, uy)
+                } else {
+                    let t2 = tx * tx + ty * ty;
+                    if t2 > 0.0 {
+                        // g (I − e eᵀ) u with e = τ/|τ|, plus the radial part
+                        let eu = (tx * ux + ty * uy) / t2;
+                        // d ln(μ p_z)/d ln P = 1/3 + (2/3) q/(1 − η² − q), q = x²/a²
+                        let x = xc(i);
+                        let q = x * x / (an * an);
+                        let rim = (1.0 - eta * eta - q).max(1e-3);
+                        let radial = radial + dlnp * (1.0 / 3.0 + 2.0 / 3.0 * q / rim);
+                        (
+                            g * (ux - tx * eu) + tx * radial,
+                            g * (uy - ty * eu) + ty * radial,
+                        )
+                    } else {
+                        (0.0, 0.0)
+                    }
+                };
+                out.tx[row + iu] = tx + dtx;
+                out.ty[row + iu] = ty + dty;
+            }
+            // The patch at `to`: cells that leave it are released, cells that enter take the
+            // entry value of §3.5 c at `to` (projected).
+            let (lo2, hi2) = in_patch(n, dx, to.semi_axes_m[0] * root);
+            for i in (lo.min(lo2)..lo.max(lo2)).chain(hi.min(hi2) + 1..=hi.max(hi2)) {
+                let iu = i as usize;
+                if i < 0 || iu >= n {
+                    continue;
+                }
+                let (tx, ty) = if i >= lo2 && i <= hi2 {
+                    entry_at(i)
+                } else {
+                    (0.0, 0.0)
+                };
+                out.tx[row + iu] = tx;
+                out.ty[row + iu] = ty;
+            }
+        }
+        out
+    }
+}
+
 mod paths;
 
 #[cfg(test)]

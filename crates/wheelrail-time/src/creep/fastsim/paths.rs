@@ -7,9 +7,10 @@
 use rayon::prelude::*;
 
 use super::super::{CreepInput, CreepOutput, FastsimForm, Law};
-use super::{flexibilities, in_patch, FastsimState};
+use super::{flexibilities, in_patch, FastsimState, Sensitivity};
 use crate::error::Result;
 
+mod fused;
 mod merged;
 
 /// The constants of one strip in one sub-step k (inputs at t_{k−1} "old", t_k "new";
@@ -484,7 +485,8 @@ impl Law {
         h: f64,
         jacobian: bool,
         form: FastsimForm,
-    ) -> Result<(CreepOutput, FastsimState)> {
+        sensitivity: bool,
+    ) -> Result<(CreepOutput, FastsimState, Option<Sensitivity>)> {
         let last = st0.last;
         let m = st0.substeps;
         let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
@@ -501,7 +503,8 @@ impl Law {
                 .iter()
                 .any(|i| i.load_n.is_nan() || i.load_n <= 0.0)
         {
-            return self.fastsim_substeps(st0, input, h, jacobian);
+            let (o, s) = self.fastsim_substeps(st0, input, h, jacobian)?;
+            return Ok((o, s, None));
         }
         // The state at t_n on a grid covering the patch (a copy only if the grid grows), and
         // the state at t_{n+1}: zero outside the final patch (the invariant of §3.5 f: every
@@ -518,13 +521,19 @@ impl Law {
             &grown
         };
         let (n, ny, dx) = (src_state.cells, src_state.ny, src_state.dx_m);
+        // `Fused` writes each cell of the new state once (below); the others fill zeros.
+        let zeros = if form == FastsimForm::Fused {
+            0
+        } else {
+            n * ny
+        };
         let mut st = FastsimState {
             ny,
             cells: n,
             dx_m: dx,
             substeps: m,
-            tx: vec![0.0; n * ny],
-            ty: vec![0.0; n * ny],
+            tx: vec![0.0; zeros],
+            ty: vec![0.0; zeros],
             last: *input,
         };
         let v = self.speed_m_s;
@@ -574,7 +583,60 @@ impl Law {
                 &src_state.ty[j * n..(j + 1) * n],
             )
         };
-        let sums: Vec<StripSums> = if form == FastsimForm::Flat {
+        let mut sens = None;
+        let sums: Vec<StripSums> = if form == FastsimForm::Fused {
+            // The final patch of each strip written once, zeros around it (time_domain.md
+            // §3.5 i); the projection factors kept for the state shift if asked for.
+            let mut scr = Scratch::new(n, m);
+            let (mut tx, mut ty) = (Vec::with_capacity(n * ny), Vec::with_capacity(n * ny));
+            let mut gv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
+            let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
+            let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
+            let mut sums = Vec::with_capacity(ny);
+            for j in 0..ny {
+                let (su, r) = fused::strip_fused(&sh, j, src(j), &mut scr);
+                let [lo, hi, ..] = r;
+                if lo <= hi {
+                    let (lo, hi) = (lo as usize, hi as usize);
+                    let k = if m % 2 == 1 { 0 } else { 2 };
+                    tx.resize(j * n + lo, 0.0);
+                    ty.resize(j * n + lo, 0.0);
+                    tx.extend_from_slice(&scr.bufs[k][lo..=hi]);
+                    ty.extend_from_slice(&scr.bufs[k + 1][lo..=hi]);
+                    if sensitivity {
+                        gv.resize(j * n + lo, 0.0);
+                        gv.extend_from_slice(&scr.trial[0][lo..=hi]);
+                    }
+                }
+                tx.resize((j + 1) * n, 0.0);
+                ty.resize((j + 1) * n, 0.0);
+                if sensitivity {
+                    gv.resize((j + 1) * n, 0.0);
+                    ranges.push(r);
+                    patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+                }
+                sums.push(su);
+            }
+            st.tx = tx;
+            st.ty = ty;
+            if sensitivity {
+                sens = Some(Sensitivity {
+                    g: gv,
+                    ranges,
+                    patches,
+                    a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                    input: *fin,
+                    cells: n,
+                    l: sh.l,
+                    fup: 0.5 * dx * m as f64,
+                    mu,
+                    dmu,
+                    nxy,
+                    v,
+                });
+            }
+            sums
+        } else if form == FastsimForm::Flat {
             let mut scr = Scratch::new(n, m);
             st.tx
                 .chunks_mut(n)
@@ -631,6 +693,6 @@ impl Law {
         } else {
             0.0
         };
-        Ok((out, st))
+        Ok((out, st, sens))
     }
 }

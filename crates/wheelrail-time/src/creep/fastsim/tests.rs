@@ -40,6 +40,11 @@ fn material_paths_equal_the_substep_reference() {
         (2, 12, 1e3, false, FastsimForm::Merged),
         (50, 50, 1e9, false, FastsimForm::Merged),
         (7, 9, 1e9, false, FastsimForm::Merged),
+        // `Fused` (§3.5 i): the same scheme, regrouped
+        (50, 50, 0.3, false, FastsimForm::Fused),
+        (7, 9, 0.3, true, FastsimForm::Fused),
+        (2, 12, 1e3, false, FastsimForm::Fused),
+        (120, 20, 0.15, true, FastsimForm::Fused),
     ] {
         let kind = LawKind::Fastsim { nx, ny };
         let friction = if falling {
@@ -123,5 +128,124 @@ fn material_paths_equal_the_substep_reference() {
             }
             (sa, sb) = (na, nb);
         }
+    }
+}
+
+/// The state shift of the single evaluation (time_domain.md §3.5 i, §4.1) against the state
+/// evaluated directly at the new input (stick at μ = 1000, partial slip with spin, falling
+/// friction; root-sum-square over the cells): for a change of the creepages the error is
+/// below 1e-3 of the change of the state in stick (measured 2e-4) and 5e-2 in partial slip
+/// (measured 3.7e-2, 2.0e-2 at half the change: cells that change between stick and slip;
+/// with the falling friction 0.12, measured 9.0e-2, 7.2e-2),
+/// for a change of the load (the contact size moves the bound and the patch's edges) below
+/// 0.1 (measured 1.3e-2, 4.1e-2, 8.3e-2). (The force change of the shifted state and
+/// the chord Jacobian's are printed: the Jacobian of §3.5 c weights a path by Δx m/2 at its
+/// final position, the shift weights it exactly.)
+#[test]
+fn the_state_shift_is_the_linearised_law() {
+    let m = Model::reference();
+    let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
+    let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
+    for (mu, falling) in [(1e3, false), (0.3, false), (0.3, true)] {
+        let friction = if falling {
+            Friction::Falling {
+                static_mu: mu,
+                kinetic_mu: 0.6 * mu,
+                decay_speed_m_s: 0.5,
+            }
+        } else {
+            Friction::Constant(mu)
+        };
+        let mut law = Law::new(
+            &m,
+            LawKind::Fastsim { nx: 50, ny: 50 },
+            friction,
+            ls.hertz.g,
+        )
+        .unwrap();
+        law.fastsim_form = FastsimForm::Fused;
+        let h = 1e-5;
+        let inp = |xi: [f64; 3], p: f64| {
+            let r = (p / 5e4).cbrt();
+            CreepInput {
+                xi,
+                load_n: p,
+                semi_axes_m: [a0 * r, b0 * r],
+            }
+        };
+        let base = inp([1e-3, -6e-4, 0.2], 5e4);
+        let (_, st0) = law.steady(&base, h).unwrap();
+        let x1 = inp([1.1e-3, -5.5e-4, 0.25], 5.05e4);
+        let (o, st, sens) = law.evaluate_with_sensitivity(&st0, &x1, h, true).unwrap();
+        let sens = sens.expect("the fused form gives its sensitivity");
+        let (mut errs, mut sizes) = (vec![], vec![]);
+        for (scale, dp) in [(1.0, 0.0), (0.5, 0.0), (1.0, 40.0)] {
+            let dxi = [2e-5 * scale, -3e-5 * scale, 0.01 * scale];
+            let x2 = inp([0, 1, 2].map(|i| x1.xi[i] + dxi[i]), x1.load_n + dp);
+            let shifted = law.shift_state(&st, &sens, &x2);
+            let (_, direct) = law.evaluate(&st0, &x2, h, false).unwrap();
+            let (LawState::Fastsim(a), LawState::Fastsim(b), LawState::Fastsim(c)) =
+                (&shifted, &direct, &st)
+            else {
+                panic!("not FASTSIM states");
+            };
+            assert_eq!(a.last, x2);
+            // (1) the forces of the shifted state
+            let da = a.dx_m * 2.0 * x1.semi_axes_m[1] / a.ny as f64;
+            let mut q = [0.0; 3];
+            for j in 0..a.ny {
+                let eta = -1.0 + (2.0 * j as f64 + 1.0) / a.ny as f64;
+                let y = x1.semi_axes_m[1] * eta;
+                for i in 0..a.cells {
+                    let x = (a.cells as f64 / 2.0 - i as f64 - 0.5) * a.dx_m;
+                    let (tx, ty) = (a.tx[j * a.cells + i], a.ty[j * a.cells + i]);
+                    q[0] += tx * da;
+                    q[1] += ty * da;
+                    q[2] += (x * ty - y * tx) * da;
+                }
+            }
+            let lin: Vec<f64> = (0..3)
+                .map(|r| (0..3).map(|c| o.d_xi[r][c] * dxi[c]).sum::<f64>() + o.d_load[r] * dp)
+                .collect();
+            eprintln!(
+                "μ {mu} falling {falling} δP {dp}: force change of the shifted state {:?}, of \
+                 the chord Jacobian {lin:?}",
+                [0, 1, 2].map(|r| q[r] - o.q[r])
+            );
+            // (2) against the direct evaluation (root-sum-square over the cells)
+            let rss = |u: &[f64], v: &[f64]| {
+                u.iter()
+                    .zip(v)
+                    .map(|(p, q)| (p - q) * (p - q))
+                    .sum::<f64>()
+                    .sqrt()
+            };
+            let change = rss(&b.tx, &c.tx).hypot(rss(&b.ty, &c.ty));
+            let err = rss(&a.tx, &b.tx).hypot(rss(&a.ty, &b.ty));
+            errs.push(err);
+            sizes.push(change);
+            if std::env::var("SHIFT_DEBUG").is_ok() {
+                let mut worst = (0.0, 0, 0.0, 0.0, 0.0);
+                for k in 0..a.tx.len() {
+                    let e = (a.tx[k] - b.tx[k]).hypot(a.ty[k] - b.ty[k]);
+                    if e > worst.0 {
+                        worst = (e, k, b.tx[k] - c.tx[k], b.ty[k] - c.ty[k], sens.g_at(k));
+                    }
+                }
+                eprintln!("worst {worst:?} cells {} substeps {}", a.cells, a.substeps);
+            }
+        }
+        eprintln!("μ {mu} falling {falling}: shift errors {errs:?} (state changes {sizes:?})");
+        let tol = if mu > 100.0 {
+            1e-3
+        } else if falling {
+            0.12
+        } else {
+            5e-2
+        };
+        for k in 0..2 {
+            assert!(errs[k] < tol * sizes[k], "μ {mu}: {errs:?} vs {sizes:?}");
+        }
+        assert!(errs[2] < 0.1 * sizes[2], "μ {mu}: {errs:?} vs {sizes:?}");
     }
 }
