@@ -733,7 +733,7 @@ impl Pass {
                         // The predictor's state, moved to the solution along the linearised
                         // law where the form gives its sensitivity (§3.5 i, §4.1).
                         el.state = match &e.sens {
-                            Some(sens) => self.law.shift_state(&e.state, sens, &el.input),
+                            Some(sens) => self.law.shift_state(e.state, sens, &el.input),
                             None => e.state,
                         };
                         break el;

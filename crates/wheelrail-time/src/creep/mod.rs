@@ -358,10 +358,10 @@ impl Law {
     /// the input `to` along the law linearised at the evaluation's input (time_domain.md
     /// §3.5 i, §4.1): the forces of the moved state are the linearised forces Q + ∂Q/∂ξ δξ +
     /// ∂Q/∂P δP of that evaluation (to rounding). Other states are returned unchanged.
-    pub fn shift_state(&self, state: &LawState, sens: &Sensitivity, to: &CreepInput) -> LawState {
+    pub fn shift_state(&self, state: LawState, sens: &Sensitivity, to: &CreepInput) -> LawState {
         match state {
             LawState::Fastsim(s) => LawState::Fastsim(self.fastsim_shift(s, sens, to)),
-            other => other.clone(),
+            other => other,
         }
     }
 

@@ -342,14 +342,13 @@ impl Law {
     /// state's last input becomes `to`.
     pub(in crate::creep) fn fastsim_shift(
         &self,
-        st: &FastsimState,
+        mut out: FastsimState,
         sens: &Sensitivity,
         to: &CreepInput,
     ) -> FastsimState {
-        let mut out = st.clone();
         out.last = *to;
         let n = sens.cells;
-        if n != st.cells || sens.ranges.len() != st.ny || !(sens.input.load_n > 0.0) {
+        if n != out.cells || sens.ranges.len() != out.ny || !(sens.input.load_n > 0.0) {
             return out;
         }
         let from = &sens.input;
@@ -366,8 +365,8 @@ impl Law {
             }
         }
         let [an, bn] = from.semi_axes_m;
-        let dx = st.dx_m;
-        let ny = st.ny;
+        let dx = out.dx_m;
+        let ny = out.ny;
         // the entry value at `to` of cell i on strip j (time_domain.md §3.5 c)
         let (t1, t2, t3) = flexibilities(self, to.semi_axes_m[0], to.semi_axes_m[1]);
         let mu_to = self
@@ -407,6 +406,20 @@ impl Law {
             let inside = |k: usize, c: isize| c >= patch[k][0] && c <= patch[k][1];
             let hdx = 0.5 * dx;
             let xc = |c: isize| (n as f64 / 2.0 - c as f64 - 0.5) * dx;
+            // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k): F = Δx m/2,
+            // X = F x + G (the increments at the upstream positions x + (m − k)Δx).
+            let (mut b0, mut b1) = (lo, hi);
+            for (k, pk) in patch.iter().enumerate() {
+                let q = (m - k) as isize;
+                b0 = b0.max(pk[0] + q);
+                b1 = b1.min(pk[1] + q);
+            }
+            let gx: f64 = (1..=m)
+                .map(|k| {
+                    let (kf, q) = (k as f64 / m as f64, (m - k) as f64);
+                    hdx * ((kf - 1.0 / m as f64) * (q + 1.0) * dx + kf * q * dx)
+                })
+                .sum();
             for i in lo..=hi {
                 let iu = i as usize;
                 // ∂τ_trial/∂ξ_{n+1} along the material path of cell i (stick): the entry
@@ -414,8 +427,14 @@ impl Law {
                 // (k−1)/m, k/m at the path's positions): −(F ∂w/∂ξ at the F-weighted mean x)
                 let (mut f, mut fx) = (0.0, 0.0);
                 let mut c = i;
-                let mut k = m;
-                loop {
+                let mut k = if i >= b0 && i <= b1 {
+                    f = sens.fup;
+                    fx = sens.fup * xc(i) + gx;
+                    0
+                } else {
+                    m
+                };
+                while k > 0 {
                     let x = xc(c);
                     let kf = k as f64 / m as f64;
                     if k >= 1 && c >= 1 && inside(k - 1, c - 1) {
@@ -425,9 +444,6 @@ impl Law {
                         fx += w_new * x + w_old * (x + dx);
                         c -= 1;
                         k -= 1;
-                        if k == 0 {
-                            break;
-                        }
                     } else {
                         let len = sens.a_sub[k] * root - x;
                         f += len * kf;
@@ -441,7 +457,7 @@ impl Law {
                     -(f * d[1] * il2 + fx * d[2] * il3),
                 );
                 let g = sens.g[row + iu];
-                let (tx, ty) = (st.tx[row + iu], st.ty[row + iu]);
+                let (tx, ty) = (out.tx[row + iu], out.ty[row + iu]);
                 let (dtx, dty) = if g < 0.0 {
                     (ux, uy)
                 } else {

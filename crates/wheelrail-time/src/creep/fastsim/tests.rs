@@ -182,7 +182,7 @@ fn the_state_shift_is_the_linearised_law() {
         for (scale, dp) in [(1.0, 0.0), (0.5, 0.0), (1.0, 40.0)] {
             let dxi = [2e-5 * scale, -3e-5 * scale, 0.01 * scale];
             let x2 = inp([0, 1, 2].map(|i| x1.xi[i] + dxi[i]), x1.load_n + dp);
-            let shifted = law.shift_state(&st, &sens, &x2);
+            let shifted = law.shift_state(st.clone(), &sens, &x2);
             let (_, direct) = law.evaluate(&st0, &x2, h, false).unwrap();
             let (LawState::Fastsim(a), LawState::Fastsim(b), LawState::Fastsim(c)) =
                 (&shifted, &direct, &st)

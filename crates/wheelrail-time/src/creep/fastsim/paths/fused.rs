@@ -86,7 +86,24 @@ fn bulk<const JAC: bool>(
     let [sx, ay, by, c0, c2, fup] = k;
     let n = xs.len();
     let (ux, uy, fx, fy, gs) = (&ux[..n], &uy[..n], &mut fx[..n], &mut fy[..n], &mut gs[..n]);
-    let one = |c: usize, fx: &mut [f64], fy: &mut [f64], gs: &mut [f64]| {
+    let whole = n / 4 * 4;
+    for c4 in (0..whole).step_by(4) {
+        for l in 0..4 {
+            let c = c4 + l;
+            let x = xs[c];
+            let ttx = ux[c] - sx;
+            let tty = uy[c] - (ay + by * x);
+            let bound = (c0 - c2 * (x * x)).max(0.0);
+            let (px, py, g, v) = cell::<JAC>(ttx, tty, x, bound, fup, l12);
+            fx[c] = px;
+            fy[c] = py;
+            gs[c] = g;
+            for q in 0..NACC {
+                acc[q][l] += v[q];
+            }
+        }
+    }
+    for c in whole..n {
         let x = xs[c];
         let ttx = ux[c] - sx;
         let tty = uy[c] - (ay + by * x);
@@ -95,21 +112,8 @@ fn bulk<const JAC: bool>(
         fx[c] = px;
         fy[c] = py;
         gs[c] = g;
-        v
-    };
-    let whole = n / 4 * 4;
-    for c4 in (0..whole).step_by(4) {
-        for l in 0..4 {
-            let v = one(c4 + l, fx, fy, gs);
-            for (q, vq) in v.iter().enumerate() {
-                acc[q][l] += vq;
-            }
-        }
-    }
-    for c in whole..n {
-        let v = one(c, fx, fy, gs);
-        for (q, vq) in v.iter().enumerate() {
-            acc[q][0] += vq;
+        for q in 0..NACC {
+            acc[q][0] += v[q];
         }
     }
 }
