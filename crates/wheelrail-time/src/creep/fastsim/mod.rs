@@ -326,6 +326,35 @@ pub struct Sensitivity {
     v: f64,
 }
 
+/// The shift of one cell (time_domain.md §3.5 i): δτ = u in stick (g < 0), else
+/// g(I − e eᵀ)u + τ(radial + δP/P (1/3 + (2/3) q/(1 − η² − q))), q = x²/a², e = τ/|τ|
+/// (zero for τ = 0); selects, no branches.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn shift_cell(
+    tx: f64,
+    ty: f64,
+    g: f64,
+    ux: f64,
+    uy: f64,
+    x: f64,
+    rim0: f64,
+    ia2: f64,
+    radial: f64,
+    dlnp: f64,
+) -> (f64, f64) {
+    let t2 = tx * tx + ty * ty;
+    let eu = (tx * ux + ty * uy) / if t2 > 0.0 { t2 } else { 1.0 };
+    let q = x * x * ia2;
+    let rim = rim0 - q;
+    let rim = if rim > 1e-3 { rim } else { 1e-3 };
+    let rad = radial + dlnp * (1.0 / 3.0 + 2.0 / 3.0 * q / rim);
+    let sx = g * (ux - tx * eu) + tx * rad;
+    let sy = g * (uy - ty * eu) + ty * rad;
+    let stick = g < 0.0;
+    (if stick { ux } else { sx }, if stick { uy } else { sy })
+}
+
 impl Sensitivity {
     #[cfg(test)]
     pub(super) fn g_at(&self, k: usize) -> f64 {
@@ -392,12 +421,11 @@ impl Law {
         };
         for (j, r) in sens.ranges.iter().enumerate() {
             let entry_at = |i: isize| entry(j, i);
-            let [lo, hi, u0, u1] = *r;
+            let [lo, hi, _, _] = *r;
             if lo > hi {
                 continue;
             }
             let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
-            let ajn = an * (1.0 - eta * eta).sqrt();
             let yn = bn * eta;
             let row = j * n;
             let root = (1.0 - eta * eta).sqrt();
@@ -420,24 +448,40 @@ impl Law {
                     hdx * ((kf - 1.0 / m as f64) * (q + 1.0) * dx + kf * q * dx)
                 })
                 .sum();
-            for i in lo..=hi {
+            let (p0, p1) = (b0.max(lo), b1.min(hi));
+            let rim0 = 1.0 - eta * eta;
+            let ia2 = 1.0 / (an * an);
+            let half = n as f64 / 2.0 - 0.5;
+            if p0 <= p1 {
+                // bulk paths, branch-free (it vectorises): u = F(ux0, a_y + b_y x)
+                let (ux, ay, by) = (
+                    sens.fup * -(d[0] * il1 - d[2] * yn * il3),
+                    -(sens.fup * d[1] * il2 + gx * d[2] * il3),
+                    -(sens.fup * d[2] * il3),
+                );
+                let (a, b) = (row + p0 as usize, row + p1 as usize + 1);
+                let (tx, ty, gs) = (&mut out.tx[a..b], &mut out.ty[a..b], &sens.g[a..b]);
+                for c in 0..gs.len() {
+                    let x = (half - (p0 as f64 + c as f64)) * dx;
+                    let uy = ay + by * x;
+                    let (dtx, dty) =
+                        shift_cell(tx[c], ty[c], gs[c], ux, uy, x, rim0, ia2, radial, dlnp);
+                    tx[c] += dtx;
+                    ty[c] += dty;
+                }
+            }
+            for i in (lo..p0.min(hi + 1)).chain((p1 + 1).max(lo)..=hi) {
                 let iu = i as usize;
                 // ∂τ_trial/∂ξ_{n+1} along the material path of cell i (stick): the entry
                 // term at t_ke (weight k_e/m) and the trapezoid increments after it (weights
                 // (k−1)/m, k/m at the path's positions): −(F ∂w/∂ξ at the F-weighted mean x)
                 let (mut f, mut fx) = (0.0, 0.0);
                 let mut c = i;
-                let mut k = if i >= b0 && i <= b1 {
-                    f = sens.fup;
-                    fx = sens.fup * xc(i) + gx;
-                    0
-                } else {
-                    m
-                };
+                let mut k = m;
                 while k > 0 {
                     let x = xc(c);
                     let kf = k as f64 / m as f64;
-                    if k >= 1 && c >= 1 && inside(k - 1, c - 1) {
+                    if c >= 1 && inside(k - 1, c - 1) {
                         let w_new = hdx * kf;
                         let w_old = hdx * (k - 1) as f64 / m as f64;
                         f += w_new + w_old;
@@ -451,35 +495,25 @@ impl Law {
                         break;
                     }
                 }
-                let _ = (u0, u1, ajn);
                 let (ux, uy) = (
                     -(f * d[0] * il1 - f * d[2] * yn * il3),
                     -(f * d[1] * il2 + fx * d[2] * il3),
                 );
-                let g = sens.g[row + iu];
-                let (tx, ty) = (out.tx[row + iu], out.ty[row + iu]);
-                let (dtx, dty) = if g < 0.0 {
-                    (ux, uy)
-                } else {
-                    let t2 = tx * tx + ty * ty;
-                    if t2 > 0.0 {
-                        // g (I − e eᵀ) u with e = τ/|τ|, plus the radial part
-                        let eu = (tx * ux + ty * uy) / t2;
-                        // d ln(μ p_z)/d ln P = 1/3 + (2/3) q/(1 − η² − q), q = x²/a²
-                        let x = xc(i);
-                        let q = x * x / (an * an);
-                        let rim = (1.0 - eta * eta - q).max(1e-3);
-                        let radial = radial + dlnp * (1.0 / 3.0 + 2.0 / 3.0 * q / rim);
-                        (
-                            g * (ux - tx * eu) + tx * radial,
-                            g * (uy - ty * eu) + ty * radial,
-                        )
-                    } else {
-                        (0.0, 0.0)
-                    }
-                };
-                out.tx[row + iu] = tx + dtx;
-                out.ty[row + iu] = ty + dty;
+                let k = row + iu;
+                let (dtx, dty) = shift_cell(
+                    out.tx[k],
+                    out.ty[k],
+                    sens.g[k],
+                    ux,
+                    uy,
+                    xc(i),
+                    rim0,
+                    ia2,
+                    radial,
+                    dlnp,
+                );
+                out.tx[k] += dtx;
+                out.ty[k] += dty;
             }
             // The patch at `to`: cells that leave it are released, cells that enter take the
             // entry value of §3.5 c at `to` (projected).
