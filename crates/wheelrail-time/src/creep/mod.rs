@@ -130,8 +130,8 @@ impl LawKind {
     }
 }
 
-/// How a FASTSIM step is computed (time_domain.md §3.5 f, g, h). The first four evaluate the
-/// same scheme (§3.5 c) and agree to rounding (tested to 1e-12 relative); they differ in
+/// How a FASTSIM step is computed (time_domain.md §3.5 f, g, h, i). All but `Merged` evaluate
+/// the same scheme (§3.5 c) and agree to rounding (tested to 1e-12 relative); they differ in
 /// speed. `Merged` approximates it (§3.5 h).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum FastsimForm {

@@ -377,7 +377,11 @@ impl Law {
     ) -> FastsimState {
         out.last = *to;
         let n = sens.cells;
-        if n != out.cells || sens.ranges.len() != out.ny || !(sens.input.load_n > 0.0) {
+        if n != out.cells
+            || sens.ranges.len() != out.ny
+            || sens.input.load_n.is_nan()
+            || sens.input.load_n <= 0.0
+        {
             return out;
         }
         let from = &sens.input;
