@@ -249,6 +249,7 @@ fn strip<const FLAT: bool>(
     src: (&[f64], &[f64]),
     dst: (&mut [f64], &mut [f64]),
     scr: &mut Scratch,
+    gs: Option<&mut [f64]>,
 ) -> StripSums {
     let (m, dx) = (sh.m, sh.dx);
     let eta = strip_steps(sh, j, &mut scr.steps);
@@ -282,7 +283,7 @@ fn strip<const FLAT: bool>(
     } else {
         (&scr.bufs[2], &scr.bufs[3])
     };
-    strip_sums(sh, steps, eta, (fbx, fby), (trx, try_), dst)
+    strip_sums(sh, steps, eta, (fbx, fby), (trx, try_), dst, gs)
 }
 
 /// The constants of strip j at the sub-steps k = 1 … m into `steps` (`steps[0]`: the patch
@@ -335,6 +336,7 @@ fn strip_sums(
     fb: (&[f64], &[f64]),
     tr: (&[f64], &[f64]),
     dst: (&mut [f64], &mut [f64]),
+    mut gs: Option<&mut [f64]>,
 ) -> StripSums {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
     let yn = sh.bn * eta;
@@ -415,12 +417,19 @@ fn strip_sums(
             sums.f[0] += f;
             sums.f[1] += f * x;
             sums.f[2] += f * (x * x);
+            if let Some(g) = gs.as_deref_mut() {
+                g[lo + c] = fused::STICK;
+            }
             continue;
         }
         let dinc = [[-f * il1, 0.0, f * yn * il3], [0.0, -f * il2, -f * x * il3]];
         let int = 1.0 / t2.sqrt().max(1e-300);
         let e = [ttx * int, tty * int];
         let rr = bound * int;
+        if let Some(g) = gs.as_deref_mut() {
+            // the projection factor for the state shift (time_domain.md §3.5 i)
+            g[lo + c] = rr;
+        }
         let pm = [
             [rr * (1.0 - e[0] * e[0]), -rr * e[0] * e[1]],
             [-rr * e[1] * e[0], rr * (1.0 - e[1] * e[1])],
@@ -636,13 +645,53 @@ impl Law {
                 });
             }
             sums
+        } else if form == FastsimForm::Flat && sensitivity && jacobian {
+            // As below, with the projection factors and the patches kept for the state shift
+            // (time_domain.md §3.5 i).
+            let mut scr = Scratch::new(n, m);
+            let mut gv = vec![0.0; n * ny];
+            let mut ranges = Vec::with_capacity(ny);
+            let mut patches = Vec::with_capacity(ny * (m + 1));
+            let mut sums = Vec::with_capacity(ny);
+            for (j, ((tx, ty), g)) in st
+                .tx
+                .chunks_mut(n)
+                .zip(st.ty.chunks_mut(n))
+                .zip(gv.chunks_mut(n))
+                .enumerate()
+            {
+                sums.push(strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, Some(g)));
+                let (sm, so) = (&scr.steps[m], &scr.steps[m - 1]);
+                ranges.push([
+                    sm.lo,
+                    sm.hi,
+                    sm.lo.max(so.lo + 1).max(1),
+                    sm.hi.min(so.hi + 1),
+                ]);
+                patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+            }
+            sens = Some(Sensitivity {
+                g: gv,
+                ranges,
+                patches,
+                a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                input: *fin,
+                cells: n,
+                l: sh.l,
+                fup: 0.5 * dx * m as f64,
+                mu,
+                dmu,
+                nxy,
+                v,
+            });
+            sums
         } else if form == FastsimForm::Flat {
             let mut scr = Scratch::new(n, m);
             st.tx
                 .chunks_mut(n)
                 .zip(st.ty.chunks_mut(n))
                 .enumerate()
-                .map(|(j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), &mut scr))
+                .map(|(j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, None))
                 .collect()
         } else if form == FastsimForm::Merged {
             let mut scr = Scratch::new(n, m);
@@ -660,7 +709,7 @@ impl Law {
                 .with_min_len(STRIPS_PER_TASK)
                 .map_init(
                     || Scratch::new(n, m),
-                    |scr, (j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), scr),
+                    |scr, (j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), scr, None),
                 )
                 .collect()
         } else {
@@ -669,7 +718,7 @@ impl Law {
                 .chunks_mut(n)
                 .zip(st.ty.chunks_mut(n))
                 .enumerate()
-                .map(|(j, (tx, ty))| strip::<false>(&sh, j, src(j), (tx, ty), &mut scr))
+                .map(|(j, (tx, ty))| strip::<false>(&sh, j, src(j), (tx, ty), &mut scr, None))
                 .collect()
         };
         let da = dx * 2.0 * sh.bn / ny as f64;

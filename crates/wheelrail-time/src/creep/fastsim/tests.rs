@@ -146,7 +146,14 @@ fn the_state_shift_is_the_linearised_law() {
     let m = Model::reference();
     let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
     let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
-    for (mu, falling) in [(1e3, false), (0.3, false), (0.3, true)] {
+    for (mu, falling, form) in [
+        (1e3, false, FastsimForm::Fused),
+        (0.3, false, FastsimForm::Fused),
+        (0.3, true, FastsimForm::Fused),
+        (1e3, false, FastsimForm::Flat),
+        (0.3, false, FastsimForm::Flat),
+        (0.3, true, FastsimForm::Flat),
+    ] {
         let friction = if falling {
             Friction::Falling {
                 static_mu: mu,
@@ -163,7 +170,7 @@ fn the_state_shift_is_the_linearised_law() {
             ls.hertz.g,
         )
         .unwrap();
-        law.fastsim_form = FastsimForm::Fused;
+        law.fastsim_form = form;
         let h = 1e-5;
         let inp = |xi: [f64; 3], p: f64| {
             let r = (p / 5e4).cbrt();
@@ -177,7 +184,7 @@ fn the_state_shift_is_the_linearised_law() {
         let (_, st0) = law.steady(&base, h).unwrap();
         let x1 = inp([1.1e-3, -5.5e-4, 0.25], 5.05e4);
         let (o, st, sens) = law.evaluate_with_sensitivity(&st0, &x1, h, true).unwrap();
-        let sens = sens.expect("the fused form gives its sensitivity");
+        let sens = sens.expect("the fused and flat forms give their sensitivity");
         let (mut errs, mut sizes) = (vec![], vec![]);
         for (scale, dp) in [(1.0, 0.0), (0.5, 0.0), (1.0, 40.0)] {
             let dxi = [2e-5 * scale, -3e-5 * scale, 0.01 * scale];
@@ -235,7 +242,9 @@ fn the_state_shift_is_the_linearised_law() {
                 eprintln!("worst {worst:?} cells {} substeps {}", a.cells, a.substeps);
             }
         }
-        eprintln!("μ {mu} falling {falling}: shift errors {errs:?} (state changes {sizes:?})");
+        eprintln!(
+            "{form:?} μ {mu} falling {falling}: shift errors {errs:?} (state changes {sizes:?})"
+        );
         let tol = if mu > 100.0 {
             1e-3
         } else if falling {

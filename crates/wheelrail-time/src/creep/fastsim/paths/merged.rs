@@ -133,6 +133,7 @@ pub(super) fn strip_merged(
         (&fx[..], &fy[..]),
         (&trx[..], &try_[..]),
         dst,
+        None,
     );
     // The slip work of a bulk cell is the removal over the whole step (m sub-steps), of an
     // edge cell over its last sub-step; the caller divides by h/m.
