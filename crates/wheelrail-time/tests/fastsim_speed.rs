@@ -118,24 +118,26 @@ fn fused_form_equals_the_substep_reference_on_the_broadband_pass() {
 
 #[test]
 fn single_evaluation_with_the_state_shift_follows_the_reference_on_the_broadband_pass() {
-    // `Fused` + `Linearised` (one law evaluation per step, the state shifted to the
-    // solution, time_domain.md §4.1) against `Substeps` with the chord iteration to 1e-7 P0,
+    // `Fused` + `Linearised` and `Flat` + `Linearised` (one law evaluation per step, the
+    // state shifted to the solution, time_domain.md §3.5 i, §4.1) against `Substeps` with the chord iteration to 1e-7 P0,
     // 50 ms of the benchmark's pass: P, Q_x, M_z/10 mm within 2e-5 P0, Q_y within 1e-4 P0,
     // the slip fraction within 2e-3 (5 cells in 2500); ≤ 1.02 evaluations per step.
     let reference = broadband(FastsimForm::Substeps, FastsimIteration::Chord, 0.05);
-    let out = broadband(FastsimForm::Fused, FastsimIteration::Linearised, 0.05);
-    let (d, ds) = deviations(&out, &reference);
-    eprintln!(
-        "Fused, Linearised: largest deviations / P0 (P, Qx, Qy, Mz/b0) {d:?}; slip fraction \
-         {ds:.2e}; evaluations per step {:.3} (reference {:.3})",
-        out.summary.mean_iterations, reference.summary.mean_iterations
-    );
-    assert!(
-        d[0] < 2e-5 && d[1] < 2e-5 && d[3] < 2e-5 && d[2] < 1e-4,
-        "{d:?}"
-    );
-    assert!(ds <= 2e-3, "{ds}");
-    assert!(out.summary.mean_iterations < 1.02);
+    for form in [FastsimForm::Fused, FastsimForm::Flat] {
+        let out = broadband(form, FastsimIteration::Linearised, 0.05);
+        let (d, ds) = deviations(&out, &reference);
+        eprintln!(
+            "{form:?}, Linearised: largest deviations / P0 (P, Qx, Qy, Mz/b0) {d:?}; slip \
+             fraction {ds:.2e}; evaluations per step {:.3} (reference {:.3})",
+            out.summary.mean_iterations, reference.summary.mean_iterations
+        );
+        assert!(
+            d[0] < 2e-5 && d[1] < 2e-5 && d[3] < 2e-5 && d[2] < 1e-4,
+            "{form:?}: {d:?}"
+        );
+        assert!(ds <= 2e-3, "{form:?}: {ds}");
+        assert!(out.summary.mean_iterations < 1.02);
+    }
 }
 
 #[test]
