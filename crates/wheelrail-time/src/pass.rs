@@ -71,10 +71,11 @@ pub enum FastsimIteration {
     #[default]
     Chord,
     /// One evaluation at the predictor; the contact equations solved on the law linearised
-    /// there (an approximation, §4.1). With `FastsimForm::Fused` the predictor's state is
-    /// shifted to the solution along the linearised law (§3.5 i; passes the small-amplitude
-    /// test, Q′y at 400 Hz 0.15 %); with the other forms the state is the predictor's (it
-    /// fails that test in Q′y at 400 Hz, 1.07 %: for large-amplitude runs only).
+    /// there (an approximation, §4.1). With `FastsimForm::Fused` or `Flat` (the default) the
+    /// predictor's state is shifted to the solution along the linearised law (§3.5 i; passes
+    /// the small-amplitude test, Q′y at 400 Hz 0.15 %); with the other forms the state is the
+    /// predictor's (it fails that test in Q′y at 400 Hz, 1.07 %: for large-amplitude runs
+    /// only).
     Linearised,
     /// As `Linearised`, then one evaluation at the solution, accepted (2 per step; the
     /// state consistent with the step's input, §4.1).

@@ -340,7 +340,8 @@ impl Law {
             .map(|(o, s, _)| (o, s))
     }
 
-    /// As [`Law::evaluate`], and for FASTSIM in the `Fused` form (time_domain.md §3.5 i) the
+    /// As [`Law::evaluate`], and for FASTSIM in the `Fused` or `Flat` form with the Jacobian
+    /// (time_domain.md §3.5 i) the
     /// [`Sensitivity`] that [`Law::shift_state`] needs to move the returned state to a
     /// nearby input (the single evaluation of §4.1); `None` for the other laws and forms and
     /// for a step that falls back on the sub-step reference.
