@@ -8,10 +8,12 @@ use std::sync::OnceLock;
 
 use num_complex::Complex64 as C;
 use wheelrail::case::{ContactModel, SinglePointCase};
+use wheelrail::contact::low_spin::LowSpinLaw;
 use wheelrail::coupling::single_point::Input;
+use wheelrail::geometry::SteadyGeometry;
 use wheelrail::params::{Damping, Linearisation, Transient};
 use wheelrail::Model;
-use wheelrail_time::creep::{FastsimForm, Friction, LawKind};
+use wheelrail_time::creep::{CreepInput, FastsimForm, Friction, Law, LawKind, LawState};
 use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
@@ -356,4 +358,89 @@ fn energy_balance(law: LawKind) {
         e.rail_j, e.rail_fluctuation_j, diss
     );
     assert!(((e.rail_fluctuation_j - diss) / diss).abs() < 1e-3);
+}
+
+#[test]
+fn fused_steady_stick_state_is_the_closed_form() {
+    // Full stick (μ = 1e9), constant creepages with spin, the steady state of the fused form
+    // (time_domain.md §3.5 c, i): every cell holds the simplified theory's stick traction
+    // τ = −∫_x^{a_j} w dx' with w = (ξx/L1 − ξs y/L3, ξy/L2 + ξs x/L3), L1 = 8a/(3 C11 G),
+    // L2 = 8a/(3 C22 G), L3 = π a √(a/b)/(4 C23 G) (Kalker 1982), and zero outside the
+    // patch: τx to 1e-9 of the largest traction, τy to the entry cell's one-point rule
+    // (Δx² ξs/(2 L3)); the forces the cell sums of the closed form to 1 %.
+    let m = Model::reference();
+    let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
+    let (a, b) = (ls.hertz.a_m, ls.hertz.b_m);
+    let mut law = Law::new(
+        &m,
+        LawKind::Fastsim { nx: 50, ny: 50 },
+        Friction::Constant(1e9),
+        ls.hertz.g,
+    )
+    .unwrap();
+    law.fastsim_form = FastsimForm::Fused;
+    let input = CreepInput {
+        xi: [1e-3, -5e-4, 0.3],
+        load_n: m.operating.load_n,
+        semi_axes_m: [a, b],
+    };
+    let (out, st) = law.steady(&input, 1e-5).unwrap();
+    let LawState::Fastsim(st) = st else {
+        panic!("not a FASTSIM state")
+    };
+    let g = law.shear_modulus_pa;
+    let [c11, c22, c23] = law.kalker;
+    let l1 = 8.0 * a / (3.0 * c11 * g);
+    let l2 = 8.0 * a / (3.0 * c22 * g);
+    let l3 = PI * a * (a / b).sqrt() / (4.0 * c23 * g);
+    let [xx, xy, xs] = input.xi;
+    let (n, ny, dx) = (st.cells, st.ny, st.dx_m);
+    let da = dx * 2.0 * b / ny as f64;
+    let (mut worst, mut worst_y, mut scale) = (0.0f64, 0.0f64, 0.0f64);
+    let mut q = [0.0; 3];
+    for j in 0..ny {
+        let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
+        let (y, aj) = (b * eta, a * (1.0 - eta * eta).sqrt());
+        for i in 0..n {
+            let x = (n as f64 / 2.0 - i as f64 - 0.5) * dx;
+            let (tx, ty) = if x.abs() < aj {
+                (
+                    -(xx / l1 - xs * y / l3) * (aj - x),
+                    -(xy / l2) * (aj - x) - xs / l3 * (aj * aj - x * x) / 2.0,
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            let k = j * n + i;
+            worst = worst.max((st.tx[k] - tx).abs());
+            worst_y = worst_y.max((st.ty[k] - ty).abs());
+            scale = scale.max(tx.abs()).max(ty.abs());
+            q[0] += tx * da;
+            q[1] += ty * da;
+            q[2] += (x * ty - y * tx) * da;
+        }
+    }
+    eprintln!(
+        "stick state against the closed form: τx {:.2e}, τy {:.2e} of the largest traction; \
+         Q {:?} against {q:?}",
+        worst / scale,
+        worst_y / scale,
+        out.q
+    );
+    assert!(worst < 1e-9 * scale, "{worst} of {scale}");
+    // τy: the entry cell's one-point rule −(a_j − x) w(x) for the spin part (linear in x)
+    // leaves (a_j − x)² ξs/(2 L3) ≤ Δx² ξs/(2 L3) on each strip
+    let entry = dx * dx * xs / (2.0 * l3);
+    assert!(worst_y < 1.01 * entry, "{worst_y} vs {entry}");
+    let qs = q[0].abs().max(q[1].abs());
+    for r in 0..3 {
+        let s = if r == 2 { qs * a } else { qs };
+        assert!(
+            (out.q[r] - q[r]).abs() < 1e-2 * s,
+            "Q[{r}] {} vs {}",
+            out.q[r],
+            q[r]
+        );
+    }
+    assert!(out.slip_fraction == 0.0);
 }
