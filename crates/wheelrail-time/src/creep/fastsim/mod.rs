@@ -305,6 +305,241 @@ impl Law {
     }
 }
 
+/// What the state shift of the single evaluation needs from one FASTSIM evaluation
+/// (time_domain.md §3.5 i, §4.1): per cell of the final patch the projection factor g
+/// (slip) or a stick mark, per strip the final patch and its bulk range, and the
+/// evaluation's constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sensitivity {
+    g: Vec<f64>,
+    ranges: Vec<[isize; 4]>,
+    /// Per strip, the patch [lo, hi] at t_k, k = 0 … m (strip-major), and a at t_k.
+    patches: Vec<[isize; 2]>,
+    a_sub: Vec<f64>,
+    input: CreepInput,
+    cells: usize,
+    l: (f64, f64, f64),
+    fup: f64,
+    mu: f64,
+    dmu: f64,
+    nxy: f64,
+    v: f64,
+}
+
+/// The shift of one cell (time_domain.md §3.5 i): δτ = u in stick (g < 0), else
+/// g(I − e eᵀ)u + τ(radial + δP/P (1/3 + (2/3) q/(1 − η² − q))), q = x²/a², e = τ/|τ|
+/// (zero for τ = 0); selects, no branches.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn shift_cell(
+    tx: f64,
+    ty: f64,
+    g: f64,
+    ux: f64,
+    uy: f64,
+    x: f64,
+    rim0: f64,
+    ia2: f64,
+    radial: f64,
+    dlnp: f64,
+) -> (f64, f64) {
+    let t2 = tx * tx + ty * ty;
+    let eu = (tx * ux + ty * uy) / if t2 > 0.0 { t2 } else { 1.0 };
+    let q = x * x * ia2;
+    let rim = rim0 - q;
+    let rim = if rim > 1e-3 { rim } else { 1e-3 };
+    let rad = radial + dlnp * (1.0 / 3.0 + 2.0 / 3.0 * q / rim);
+    let sx = g * (ux - tx * eu) + tx * rad;
+    let sy = g * (uy - ty * eu) + ty * rad;
+    let stick = g < 0.0;
+    (if stick { ux } else { sx }, if stick { uy } else { sy })
+}
+
+impl Sensitivity {
+    #[cfg(test)]
+    pub(super) fn g_at(&self, k: usize) -> f64 {
+        self.g[k]
+    }
+}
+
+impl Law {
+    /// The state `st` computed at input `sens.input` moved to the input `to` along the law
+    /// linearised there (time_domain.md §3.5 i, §4.1): each cell of the final patch by
+    /// dτ = (∂τ/∂ξ) δξ + (∂τ/∂P) δP with the per-cell derivatives whose sums are the
+    /// evaluation's Jacobian (stick: −F ∂w/∂ξ; slip: projected, with the falling-friction and
+    /// load terms), so that the forces of the shifted state are the linearised forces; the
+    /// state's last input becomes `to`.
+    pub(in crate::creep) fn fastsim_shift(
+        &self,
+        mut out: FastsimState,
+        sens: &Sensitivity,
+        to: &CreepInput,
+    ) -> FastsimState {
+        out.last = *to;
+        let n = sens.cells;
+        if n != out.cells
+            || sens.ranges.len() != out.ny
+            || sens.input.load_n.is_nan()
+            || sens.input.load_n <= 0.0
+        {
+            return out;
+        }
+        let from = &sens.input;
+        let d = [0, 1, 2].map(|i| to.xi[i] - from.xi[i]);
+        let (l1, l2, l3) = sens.l;
+        let (il1, il2, il3) = (1.0 / l1, 1.0 / l2, 1.0 / l3);
+        // the slipping cells' scalar factors, dτ ∥ τ: the load through the bound μ p_z with
+        // a, b ∝ P^{1/3} (below, per cell), and the falling friction
+        let dlnp = (to.load_n - from.load_n) / from.load_n;
+        let mut radial = 0.0;
+        if sens.dmu != 0.0 && sens.nxy > 0.0 {
+            for c in 0..2 {
+                radial += sens.dmu * sens.v * from.xi[c] / (sens.nxy * sens.mu) * d[c];
+            }
+        }
+        let [an, bn] = from.semi_axes_m;
+        let dx = out.dx_m;
+        let ny = out.ny;
+        // the entry value at `to` of cell i on strip j (time_domain.md §3.5 c)
+        let (t1, t2, t3) = flexibilities(self, to.semi_axes_m[0], to.semi_axes_m[1]);
+        let mu_to = self
+            .friction
+            .mu(self.speed_m_s * to.xi[0].hypot(to.xi[1]))
+            .0;
+        let [at, bt] = to.semi_axes_m;
+        let pz_to = 2.0 * to.load_n / (std::f64::consts::PI * at * bt);
+        let entry = |j: usize, i: isize| {
+            let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
+            let x = (n as f64 / 2.0 - i as f64 - 0.5) * dx;
+            let len = at * (1.0 - eta * eta).sqrt() - x;
+            let wx = to.xi[0] / t1 - to.xi[2] * bt * eta / t3;
+            let wy = to.xi[1] / t2 + to.xi[2] * x / t3;
+            let bound = (mu_to * pz_to * (1.0 - eta * eta - x * x / (at * at))).max(0.0);
+            let (ttx, tty) = (-len * wx, -len * wy);
+            let nt = ttx.hypot(tty);
+            if nt > bound {
+                (ttx * bound / nt, tty * bound / nt)
+            } else {
+                (ttx, tty)
+            }
+        };
+        for (j, r) in sens.ranges.iter().enumerate() {
+            let entry_at = |i: isize| entry(j, i);
+            let [lo, hi, _, _] = *r;
+            if lo > hi {
+                continue;
+            }
+            let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
+            let yn = bn * eta;
+            let row = j * n;
+            let root = (1.0 - eta * eta).sqrt();
+            let m = sens.a_sub.len() - 1;
+            let patch = &sens.patches[j * (m + 1)..(j + 1) * (m + 1)];
+            let inside = |k: usize, c: isize| c >= patch[k][0] && c <= patch[k][1];
+            let hdx = 0.5 * dx;
+            let xc = |c: isize| (n as f64 / 2.0 - c as f64 - 0.5) * dx;
+            // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k): F = Δx m/2,
+            // X = F x + G (the increments at the upstream positions x + (m − k)Δx).
+            let (mut b0, mut b1) = (lo, hi);
+            for (k, pk) in patch.iter().enumerate() {
+                let q = (m - k) as isize;
+                b0 = b0.max(pk[0] + q);
+                b1 = b1.min(pk[1] + q);
+            }
+            let gx: f64 = (1..=m)
+                .map(|k| {
+                    let (kf, q) = (k as f64 / m as f64, (m - k) as f64);
+                    hdx * ((kf - 1.0 / m as f64) * (q + 1.0) * dx + kf * q * dx)
+                })
+                .sum();
+            let (p0, p1) = (b0.max(lo), b1.min(hi));
+            let rim0 = 1.0 - eta * eta;
+            let ia2 = 1.0 / (an * an);
+            let half = n as f64 / 2.0 - 0.5;
+            if p0 <= p1 {
+                // bulk paths, branch-free (it vectorises): u = F(ux0, a_y + b_y x)
+                let (ux, ay, by) = (
+                    sens.fup * -(d[0] * il1 - d[2] * yn * il3),
+                    -(sens.fup * d[1] * il2 + gx * d[2] * il3),
+                    -(sens.fup * d[2] * il3),
+                );
+                let (a, b) = (row + p0 as usize, row + p1 as usize + 1);
+                let (tx, ty, gs) = (&mut out.tx[a..b], &mut out.ty[a..b], &sens.g[a..b]);
+                for c in 0..gs.len() {
+                    let x = (half - (p0 as f64 + c as f64)) * dx;
+                    let uy = ay + by * x;
+                    let (dtx, dty) =
+                        shift_cell(tx[c], ty[c], gs[c], ux, uy, x, rim0, ia2, radial, dlnp);
+                    tx[c] += dtx;
+                    ty[c] += dty;
+                }
+            }
+            for i in (lo..p0.min(hi + 1)).chain((p1 + 1).max(lo)..=hi) {
+                let iu = i as usize;
+                // ∂τ_trial/∂ξ_{n+1} along the material path of cell i (stick): the entry
+                // term at t_ke (weight k_e/m) and the trapezoid increments after it (weights
+                // (k−1)/m, k/m at the path's positions): −(F ∂w/∂ξ at the F-weighted mean x)
+                let (mut f, mut fx) = (0.0, 0.0);
+                let mut c = i;
+                let mut k = m;
+                while k > 0 {
+                    let x = xc(c);
+                    let kf = k as f64 / m as f64;
+                    if c >= 1 && inside(k - 1, c - 1) {
+                        let w_new = hdx * kf;
+                        let w_old = hdx * (k - 1) as f64 / m as f64;
+                        f += w_new + w_old;
+                        fx += w_new * x + w_old * (x + dx);
+                        c -= 1;
+                        k -= 1;
+                    } else {
+                        let len = sens.a_sub[k] * root - x;
+                        f += len * kf;
+                        fx += len * kf * x;
+                        break;
+                    }
+                }
+                let (ux, uy) = (
+                    -(f * d[0] * il1 - f * d[2] * yn * il3),
+                    -(f * d[1] * il2 + fx * d[2] * il3),
+                );
+                let k = row + iu;
+                let (dtx, dty) = shift_cell(
+                    out.tx[k],
+                    out.ty[k],
+                    sens.g[k],
+                    ux,
+                    uy,
+                    xc(i),
+                    rim0,
+                    ia2,
+                    radial,
+                    dlnp,
+                );
+                out.tx[k] += dtx;
+                out.ty[k] += dty;
+            }
+            // The patch at `to`: cells that leave it are released, cells that enter take the
+            // entry value of §3.5 c at `to` (projected).
+            let (lo2, hi2) = in_patch(n, dx, to.semi_axes_m[0] * root);
+            for i in (lo.min(lo2)..lo.max(lo2)).chain(hi.min(hi2) + 1..=hi.max(hi2)) {
+                let iu = i as usize;
+                if i < 0 || iu >= n {
+                    continue;
+                }
+                let (tx, ty) = if i >= lo2 && i <= hi2 {
+                    entry_at(i)
+                } else {
+                    (0.0, 0.0)
+                };
+                out.tx[row + iu] = tx;
+                out.ty[row + iu] = ty;
+            }
+        }
+        out
+    }
+}
+
 mod paths;
 
 #[cfg(test)]

@@ -7,9 +7,10 @@
 use rayon::prelude::*;
 
 use super::super::{CreepInput, CreepOutput, FastsimForm, Law};
-use super::{flexibilities, in_patch, FastsimState};
+use super::{flexibilities, in_patch, FastsimState, Sensitivity};
 use crate::error::Result;
 
+mod fused;
 mod merged;
 
 /// The constants of one strip in one sub-step k (inputs at t_{k−1} "old", t_k "new";
@@ -248,6 +249,7 @@ fn strip<const FLAT: bool>(
     src: (&[f64], &[f64]),
     dst: (&mut [f64], &mut [f64]),
     scr: &mut Scratch,
+    gs: Option<&mut [f64]>,
 ) -> StripSums {
     let (m, dx) = (sh.m, sh.dx);
     let eta = strip_steps(sh, j, &mut scr.steps);
@@ -281,7 +283,7 @@ fn strip<const FLAT: bool>(
     } else {
         (&scr.bufs[2], &scr.bufs[3])
     };
-    strip_sums(sh, steps, eta, (fbx, fby), (trx, try_), dst)
+    strip_sums(sh, steps, eta, (fbx, fby), (trx, try_), dst, gs)
 }
 
 /// The constants of strip j at the sub-steps k = 1 … m into `steps` (`steps[0]`: the patch
@@ -334,6 +336,7 @@ fn strip_sums(
     fb: (&[f64], &[f64]),
     tr: (&[f64], &[f64]),
     dst: (&mut [f64], &mut [f64]),
+    mut gs: Option<&mut [f64]>,
 ) -> StripSums {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
     let yn = sh.bn * eta;
@@ -414,12 +417,19 @@ fn strip_sums(
             sums.f[0] += f;
             sums.f[1] += f * x;
             sums.f[2] += f * (x * x);
+            if let Some(g) = gs.as_deref_mut() {
+                g[lo + c] = fused::STICK;
+            }
             continue;
         }
         let dinc = [[-f * il1, 0.0, f * yn * il3], [0.0, -f * il2, -f * x * il3]];
         let int = 1.0 / t2.sqrt().max(1e-300);
         let e = [ttx * int, tty * int];
         let rr = bound * int;
+        if let Some(g) = gs.as_deref_mut() {
+            // the projection factor for the state shift (time_domain.md §3.5 i)
+            g[lo + c] = rr;
+        }
         let pm = [
             [rr * (1.0 - e[0] * e[0]), -rr * e[0] * e[1]],
             [-rr * e[1] * e[0], rr * (1.0 - e[1] * e[1])],
@@ -484,7 +494,8 @@ impl Law {
         h: f64,
         jacobian: bool,
         form: FastsimForm,
-    ) -> Result<(CreepOutput, FastsimState)> {
+        sensitivity: bool,
+    ) -> Result<(CreepOutput, FastsimState, Option<Sensitivity>)> {
         let last = st0.last;
         let m = st0.substeps;
         let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
@@ -501,7 +512,8 @@ impl Law {
                 .iter()
                 .any(|i| i.load_n.is_nan() || i.load_n <= 0.0)
         {
-            return self.fastsim_substeps(st0, input, h, jacobian);
+            let (o, s) = self.fastsim_substeps(st0, input, h, jacobian)?;
+            return Ok((o, s, None));
         }
         // The state at t_n on a grid covering the patch (a copy only if the grid grows), and
         // the state at t_{n+1}: zero outside the final patch (the invariant of §3.5 f: every
@@ -518,13 +530,19 @@ impl Law {
             &grown
         };
         let (n, ny, dx) = (src_state.cells, src_state.ny, src_state.dx_m);
+        // `Fused` writes each cell of the new state once (below); the others fill zeros.
+        let zeros = if form == FastsimForm::Fused {
+            0
+        } else {
+            n * ny
+        };
         let mut st = FastsimState {
             ny,
             cells: n,
             dx_m: dx,
             substeps: m,
-            tx: vec![0.0; n * ny],
-            ty: vec![0.0; n * ny],
+            tx: vec![0.0; zeros],
+            ty: vec![0.0; zeros],
             last: *input,
         };
         let v = self.speed_m_s;
@@ -574,13 +592,106 @@ impl Law {
                 &src_state.ty[j * n..(j + 1) * n],
             )
         };
-        let sums: Vec<StripSums> = if form == FastsimForm::Flat {
+        let mut sens = None;
+        let sums: Vec<StripSums> = if form == FastsimForm::Fused {
+            // The final patch of each strip written once, zeros around it (time_domain.md
+            // §3.5 i); the projection factors kept for the state shift if asked for.
+            let mut scr = Scratch::new(n, m);
+            let (mut tx, mut ty) = (Vec::with_capacity(n * ny), Vec::with_capacity(n * ny));
+            let mut gv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
+            let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
+            let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
+            let mut sums = Vec::with_capacity(ny);
+            for j in 0..ny {
+                let (su, r) = fused::strip_fused(&sh, j, src(j), &mut scr);
+                let [lo, hi, ..] = r;
+                if lo <= hi {
+                    let (lo, hi) = (lo as usize, hi as usize);
+                    let k = if m % 2 == 1 { 0 } else { 2 };
+                    tx.resize(j * n + lo, 0.0);
+                    ty.resize(j * n + lo, 0.0);
+                    tx.extend_from_slice(&scr.bufs[k][lo..=hi]);
+                    ty.extend_from_slice(&scr.bufs[k + 1][lo..=hi]);
+                    if sensitivity {
+                        gv.resize(j * n + lo, 0.0);
+                        gv.extend_from_slice(&scr.trial[0][lo..=hi]);
+                    }
+                }
+                tx.resize((j + 1) * n, 0.0);
+                ty.resize((j + 1) * n, 0.0);
+                if sensitivity {
+                    gv.resize((j + 1) * n, 0.0);
+                    ranges.push(r);
+                    patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+                }
+                sums.push(su);
+            }
+            st.tx = tx;
+            st.ty = ty;
+            if sensitivity {
+                sens = Some(Sensitivity {
+                    g: gv,
+                    ranges,
+                    patches,
+                    a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                    input: *fin,
+                    cells: n,
+                    l: sh.l,
+                    fup: 0.5 * dx * m as f64,
+                    mu,
+                    dmu,
+                    nxy,
+                    v,
+                });
+            }
+            sums
+        } else if form == FastsimForm::Flat && sensitivity && jacobian {
+            // As below, with the projection factors and the patches kept for the state shift
+            // (time_domain.md §3.5 i).
+            let mut scr = Scratch::new(n, m);
+            let mut gv = vec![0.0; n * ny];
+            let mut ranges = Vec::with_capacity(ny);
+            let mut patches = Vec::with_capacity(ny * (m + 1));
+            let mut sums = Vec::with_capacity(ny);
+            for (j, ((tx, ty), g)) in st
+                .tx
+                .chunks_mut(n)
+                .zip(st.ty.chunks_mut(n))
+                .zip(gv.chunks_mut(n))
+                .enumerate()
+            {
+                sums.push(strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, Some(g)));
+                let (sm, so) = (&scr.steps[m], &scr.steps[m - 1]);
+                ranges.push([
+                    sm.lo,
+                    sm.hi,
+                    sm.lo.max(so.lo + 1).max(1),
+                    sm.hi.min(so.hi + 1),
+                ]);
+                patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+            }
+            sens = Some(Sensitivity {
+                g: gv,
+                ranges,
+                patches,
+                a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                input: *fin,
+                cells: n,
+                l: sh.l,
+                fup: 0.5 * dx * m as f64,
+                mu,
+                dmu,
+                nxy,
+                v,
+            });
+            sums
+        } else if form == FastsimForm::Flat {
             let mut scr = Scratch::new(n, m);
             st.tx
                 .chunks_mut(n)
                 .zip(st.ty.chunks_mut(n))
                 .enumerate()
-                .map(|(j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), &mut scr))
+                .map(|(j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, None))
                 .collect()
         } else if form == FastsimForm::Merged {
             let mut scr = Scratch::new(n, m);
@@ -598,7 +709,7 @@ impl Law {
                 .with_min_len(STRIPS_PER_TASK)
                 .map_init(
                     || Scratch::new(n, m),
-                    |scr, (j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), scr),
+                    |scr, (j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), scr, None),
                 )
                 .collect()
         } else {
@@ -607,7 +718,7 @@ impl Law {
                 .chunks_mut(n)
                 .zip(st.ty.chunks_mut(n))
                 .enumerate()
-                .map(|(j, (tx, ty))| strip::<false>(&sh, j, src(j), (tx, ty), &mut scr))
+                .map(|(j, (tx, ty))| strip::<false>(&sh, j, src(j), (tx, ty), &mut scr, None))
                 .collect()
         };
         let da = dx * 2.0 * sh.bn / ny as f64;
@@ -631,6 +742,6 @@ impl Law {
         } else {
             0.0
         };
-        Ok((out, st))
+        Ok((out, st, sens))
     }
 }
