@@ -2,9 +2,11 @@
 //! reference tracks (made once per test run), the pass's progress callback, and the choice
 //! of FASTSIM's scheme.
 
+use std::f64::consts::PI;
 use std::ops::ControlFlow;
 use std::sync::OnceLock;
 
+use num_complex::Complex64 as C;
 use wheelrail::params::Damping;
 use wheelrail::Model;
 use wheelrail_time::creep::FastsimForm;
@@ -42,4 +44,36 @@ pub fn fastsim_scheme(fast: bool) -> (FastsimForm, FastsimIteration) {
     } else {
         (FastsimForm::default(), FastsimIteration::Chord)
     }
+}
+
+/// The rail's dissipation (J) under the load history `loads` (N, one row per step `h` s) from
+/// the spectrum of the loads, (1/π)∫ω fᴴ(−Im H_fit)f dω (Parseval), with the first-order-hold
+/// spectrum f̂(ω) = h·DFT·sinc²(ωh/2) of the zero-padded history (time_domain.md §4.3).
+pub fn rail_dissipation_parseval(loads: &[[f64; 3]], h: f64, fit: &RailFit) -> f64 {
+    let n = loads.len().next_power_of_two() * 2;
+    let spec: Vec<Vec<C>> = (0..3)
+        .map(|i| {
+            let mut b: Vec<C> = loads.iter().map(|f| C::new(f[i], 0.0)).collect();
+            b.resize(n, C::new(0.0, 0.0));
+            wheelrail_time::fft::forward(&mut b);
+            b
+        })
+        .collect();
+    let dw = 2.0 * PI / (n as f64 * h);
+    let mut diss = 0.0;
+    for k in 1..n / 2 {
+        let w = k as f64 * dw;
+        let x = w * h / 2.0;
+        let sinc2 = (x.sin() / x).powi(2);
+        let fk: Vec<C> = (0..3).map(|i| spec[i][k] * h * sinc2).collect();
+        let hm = fit.receptance(w / (2.0 * PI));
+        let mut q = 0.0;
+        for i in 0..3 {
+            for j in 0..3 {
+                q += (fk[i].conj() * (-hm[i][j].im) * fk[j]).re;
+            }
+        }
+        diss += w * q * dw / PI;
+    }
+    diss
 }

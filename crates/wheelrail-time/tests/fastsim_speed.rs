@@ -4,7 +4,6 @@
 //! small-amplitude loop (1 %, 1°) and the energy closure (1e-3).
 use std::f64::consts::PI;
 use std::ops::ControlFlow;
-use std::sync::OnceLock;
 
 use num_complex::Complex64 as C;
 use wheelrail::case::{ContactModel, SinglePointCase};
@@ -15,29 +14,9 @@ use wheelrail::params::{Damping, Linearisation, Transient};
 use wheelrail::Model;
 use wheelrail_time::creep::{CreepInput, FastsimForm, Friction, Law, LawKind, LawState};
 use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
-use wheelrail_time::rail::{RailFit, RailFitOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
 
-fn fit() -> &'static RailFit {
-    static F: OnceLock<RailFit> = OnceLock::new();
-    F.get_or_init(|| RailFit::new(&Model::reference(), RailFitOptions::default()).unwrap())
-}
-
-/// The reference deck with `support.damping = "causal"`.
-fn causal(mut m: Model) -> Model {
-    m.support.damping = Damping::Causal;
-    m
-}
-
-/// The rail fit of the causal reference track.
-fn causal_fit() -> &'static RailFit {
-    static F: OnceLock<RailFit> = OnceLock::new();
-    F.get_or_init(|| RailFit::new(&causal(Model::reference()), RailFitOptions::default()).unwrap())
-}
-
-fn go() -> impl FnMut(f64) -> ControlFlow<()> {
-    |_| ControlFlow::Continue(())
-}
+use crate::common::{causal, causal_fit, go, rail_dissipation_parseval, reference_fit as fit};
 
 fn ripple(delta: f64, psi: f64, lambda: f64, periods: Option<f64>) -> Roughness {
     Roughness::Ripple(Ripple {
@@ -325,34 +304,7 @@ fn energy_balance(law: LawKind) {
     // Parseval with the FOH spectrum f̂(ω) = h·DFT·sinc²(ωh/2).
     let loads = out.rail_load_history.unwrap();
     let h = pass.step().0;
-    let n = loads.len().next_power_of_two() * 2;
-    let mut planner = rustfft::FftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(n);
-    let mut spec: Vec<Vec<C>> = (0..3)
-        .map(|i| {
-            let mut b: Vec<C> = loads.iter().map(|f| C::new(f[i], 0.0)).collect();
-            b.resize(n, C::new(0.0, 0.0));
-            fft.process(&mut b);
-            b
-        })
-        .collect();
-    let dw = 2.0 * PI / (n as f64 * h);
-    let mut diss = 0.0;
-    for k in 1..n / 2 {
-        let w = k as f64 * dw;
-        let x = w * h / 2.0;
-        let sinc2 = (x.sin() / x).powi(2);
-        let fk: Vec<C> = (0..3).map(|i| spec[i][k] * h * sinc2).collect();
-        let hm = fit().receptance(w / (2.0 * PI));
-        let mut q = 0.0;
-        for i in 0..3 {
-            for j in 0..3 {
-                q += (fk[i].conj() * (-hm[i][j].im) * fk[j]).re;
-            }
-        }
-        diss += w * q * dw / PI;
-    }
-    spec.clear();
+    let diss = rail_dissipation_parseval(&loads, h, fit());
     eprintln!(
         "rail work {:.6} J (fluctuation {:.6} J), Parseval {:.6} J",
         e.rail_j, e.rail_fluctuation_j, diss

@@ -13,7 +13,7 @@ use wheelrail_time::Error;
 
 use crate::common::reference_fit as fit;
 
-use crate::common::{fastsim_scheme, go};
+use crate::common::{fastsim_scheme, go, rail_dissipation_parseval};
 
 fn ripple(delta: f64, psi: f64, lambda: f64, periods: Option<f64>) -> Roughness {
     Roughness::Ripple(Ripple {
@@ -225,32 +225,7 @@ fn energy_balance(law: LawKind, fast: bool) {
     // Parseval with the FOH spectrum f̂(ω) = h·DFT·sinc²(ωh/2).
     let loads = out.rail_load_history.unwrap();
     let h = pass.step().0;
-    let n = loads.len().next_power_of_two() * 2;
-    let mut spec: Vec<Vec<C>> = (0..3)
-        .map(|i| {
-            let mut b: Vec<C> = loads.iter().map(|f| C::new(f[i], 0.0)).collect();
-            b.resize(n, C::new(0.0, 0.0));
-            wheelrail_time::fft::forward(&mut b);
-            b
-        })
-        .collect();
-    let dw = 2.0 * PI / (n as f64 * h);
-    let mut diss = 0.0;
-    for k in 1..n / 2 {
-        let w = k as f64 * dw;
-        let x = w * h / 2.0;
-        let sinc2 = (x.sin() / x).powi(2);
-        let fk: Vec<C> = (0..3).map(|i| spec[i][k] * h * sinc2).collect();
-        let hm = fit().receptance(w / (2.0 * PI));
-        let mut q = 0.0;
-        for i in 0..3 {
-            for j in 0..3 {
-                q += (fk[i].conj() * (-hm[i][j].im) * fk[j]).re;
-            }
-        }
-        diss += w * q * dw / PI;
-    }
-    spec.clear();
+    let diss = rail_dissipation_parseval(&loads, h, fit());
     eprintln!(
         "rail work {:.6} J (fluctuation {:.6} J), Parseval {:.6} J",
         e.rail_j, e.rail_fluctuation_j, diss

@@ -6,6 +6,7 @@
 //! none is left out.
 
 mod common;
+mod fastsim_speed;
 mod moving_green;
 mod pass_checks;
 mod rail_fit;
