@@ -3,81 +3,16 @@
 //! evaluation with the state shift (`Fused` + `Linearised`) against the reference, the
 //! small-amplitude loop (1 %, 1°) and the energy closure (1e-3).
 use std::f64::consts::PI;
-use std::ops::ControlFlow;
 
-use num_complex::Complex64 as C;
-use wheelrail::case::{ContactModel, SinglePointCase};
 use wheelrail::contact::low_spin::LowSpinLaw;
-use wheelrail::coupling::single_point::Input;
 use wheelrail::geometry::SteadyGeometry;
-use wheelrail::params::{Damping, Linearisation, Transient};
 use wheelrail::Model;
 use wheelrail_time::creep::{CreepInput, FastsimForm, Friction, Law, LawKind, LawState};
-use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
-use wheelrail_time::roughness::{Ripple, Roughness};
+use wheelrail_time::pass::FastsimIteration;
 
-use crate::common::{causal, causal_fit, go, rail_dissipation_parseval, reference_fit as fit};
-
-fn ripple(delta: f64, psi: f64, lambda: f64, periods: Option<f64>) -> Roughness {
-    Roughness::Ripple(Ripple {
-        displacement_m: delta,
-        rotation_rad: psi,
-        wavelength_m: lambda,
-        ramp_periods: 3.0,
-        periods,
-    })
-}
-
-/// The benchmark's pass (broadband roughness 20–160 mm, continuous track, 10 µs step,
-/// FASTSIM 50 × 50) over `duration_s` in a form and an iteration.
-fn broadband(
-    form: FastsimForm,
-    it: FastsimIteration,
-    duration_s: f64,
-) -> wheelrail_time::pass::PassOutput {
-    let m = Model::reference();
-    let bands: Vec<(i32, f64)> = (-17..=-8).map(|n| (n, 0.0)).collect();
-    let rough = Roughness::from_spectrum(&bands, 4, 1, 66.0).unwrap();
-    let pass = Pass::new(
-        &m,
-        fit(),
-        rough,
-        PassOptions {
-            law: LawKind::Fastsim { nx: 50, ny: 50 },
-            step_s: 1e-5,
-            duration_s,
-            fastsim_form: form,
-            fastsim_iteration: it,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    pass.run(&mut go()).unwrap()
-}
-
-/// Largest deviations of (P, Q_x, Q_y)/P0, M_z/(P0 × 10 mm) and the slip fraction.
-fn deviations(
-    a: &wheelrail_time::pass::PassOutput,
-    b: &wheelrail_time::pass::PassOutput,
-) -> ([f64; 4], f64) {
-    let p0 = Model::reference().operating.load_n;
-    let (h, r) = (&a.history, &b.history);
-    assert_eq!(h.p_n.len(), r.p_n.len());
-    let dev = |x: &[f64], y: &[f64]| {
-        x.iter()
-            .zip(y)
-            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
-    };
-    (
-        [
-            dev(&h.p_n, &r.p_n) / p0,
-            dev(&h.qx_n, &r.qx_n) / p0,
-            dev(&h.qy_n, &r.qy_n) / p0,
-            dev(&h.mz_nm, &r.mz_nm) / (p0 * 0.01),
-        ],
-        dev(&h.slip_fraction, &r.slip_fraction),
-    )
-}
+use crate::common::{broadband, deviations};
+use crate::pass_checks::energy_balance;
+use crate::small_amplitude::{check, fastsim_in_stick};
 
 #[test]
 fn fused_form_equals_the_substep_reference_on_the_broadband_pass() {
@@ -125,14 +60,10 @@ fn single_evaluation_with_the_state_shift_follows_the_reference_on_the_broadband
 fn single_evaluation_with_the_state_shift_closes_the_energy() {
     // The energy closure of §4.3 with FASTSIM 20 × 20, `Fused` + `Linearised`: 1e-3 of the
     // total, and the rail's work against Parseval to 1e-3.
-    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 });
-}
-
-struct Case {
-    model: Model,
-    law: LawKind,
-    friction: Option<Friction>,
-    reference: ContactModel,
+    energy_balance(
+        LawKind::Fastsim { nx: 20, ny: 20 },
+        (FastsimForm::Fused, FastsimIteration::Linearised),
+    );
 }
 
 #[test]
@@ -140,176 +71,10 @@ fn single_evaluation_with_the_state_shift_matches_the_brush_transient_low_spin_l
     // The small-amplitude FASTSIM case of small_amplitude.rs (full stick, μ = 1000, no
     // steady creepage, 30 × 30) with `Fused` + `Linearised`: 1 %, 1° at 100, 400, 1000 Hz
     // (the former `Linearised`, with the predictor's state, failed Q′y at 400 Hz: 1.07 %).
-    let mut m = Model::reference();
-    m.operating.creepage_longitudinal = 0.0;
-    m.operating.creepage_lateral = 0.0;
-    m.operating.friction = 1000.0;
-    m.contact.linearisation = Linearisation::Tangent;
-    m.contact.transient = Transient::Brush;
-    let c = Case {
-        model: causal(m),
-        law: LawKind::Fastsim { nx: 30, ny: 30 },
-        friction: None,
-        reference: ContactModel::LowSpin,
-    };
-    for f in [100.0, 400.0, 1000.0] {
-        compare(&c, f, 0.01, 1.0);
-    }
-}
-
-fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
-    let fit = causal_fit();
-    let m = &c.model;
-    let v = m.operating.speed_m_s;
-    let (delta, psi) = (0.05e-6, 0.0033e-3); // 1 % of the reference ripple
-    let rough = Roughness::Ripple(Ripple {
-        displacement_m: delta,
-        rotation_rad: psi,
-        wavelength_m: v / freq_hz,
-        ramp_periods: 5.0,
-        periods: None,
-    });
-    let opts = PassOptions {
-        law: c.law,
-        friction: c.friction,
-        step_s: 1e-5,
-        duration_s: 0.3,
-        record_every: 1000,
-        fastsim_form: FastsimForm::Fused,
-        fastsim_iteration: FastsimIteration::Linearised,
-        ..Default::default()
-    };
-    let pass = Pass::new(m, fit, rough, opts).unwrap();
-    let out = pass.run(&mut |_| ControlFlow::Continue(())).unwrap();
-    let hm = out.harmonic.unwrap();
-    // Frequency domain: the causal deck's own track receptance (what `response` uses).
-    let case = SinglePointCase::new(m, c.reference).unwrap();
-    let law = case.law(hm.freq_hz).unwrap();
-    let h = wheelrail::track::receptance::Track::new(m)
-        .unwrap()
-        .at(hm.freq_hz)
-        .unwrap()
-        .reference_matrix();
-    let r = case
-        .system()
-        .solve(
-            hm.freq_hz,
-            &h,
-            &law,
-            &[Input {
-                displacement_m: C::new(delta, 0.0),
-                rotation_rad: C::new(psi, 0.0),
-            }],
-        )
-        .unwrap()[0];
-    // The same loop with the hysteretic deck's receptance: the model difference
-    // (time_domain.md §2.3).
-    let mut mh = *m;
-    mh.support.damping = Damping::Hysteretic;
-    let hys = wheelrail::track::receptance::Track::new(&mh)
-        .unwrap()
-        .at(hm.freq_hz)
-        .unwrap()
-        .reference_matrix();
-    let rh = case
-        .system()
-        .solve(
-            hm.freq_hz,
-            &hys,
-            &law,
-            &[Input {
-                displacement_m: C::new(delta, 0.0),
-                rotation_rad: C::new(psi, 0.0),
-            }],
-        )
-        .unwrap()[0];
-    for (name, t, f) in [
-        ("p_n", hm.p_n, rh.p_n()),
-        ("qy_n", hm.qy_n, rh.qy_n()),
-        ("r_theta_m", hm.r_theta_m, rh.r_theta_m),
-    ] {
-        let rel = (t - f).norm() / f.norm();
-        eprintln!(
-            "{:?} {freq_hz} Hz {name} vs hysteretic: {:.2} %",
-            c.law,
-            100.0 * rel
-        );
-        // The causal track differs from the hysteretic one (damping.md; 0.1–7.7 % measured).
-        assert!(rel < 0.15, "{name}: {rel}");
-    }
-    let pairs = [
-        ("p_n", hm.p_n, r.p_n()),
-        ("qx_n", hm.qx_n, r.qx_n()),
-        ("qy_n", hm.qy_n, r.qy_n()),
-        ("r_theta_m", hm.r_theta_m, r.r_theta_m),
-        ("w_w", hm.w_w, r.w_w),
-    ];
-    for (name, t, f) in pairs {
-        if name == "w_w" && matches!(c.law, LawKind::Fastsim { .. }) {
-            continue; // the low-spin reference has no M_z (contact.md §3.1)
-        }
-        if name == "qy_n" && matches!(c.law, LawKind::Fastsim { .. }) && freq_hz > 500.0 {
-            // The reference's load term −f23 ξs/P is quasi-static (contact.md §3.4); FASTSIM's
-            // response to P′ is transient: 1.5° and 0.8 % at 1 kHz (time_domain.md §9).
-            continue;
-        }
-        let amp = (t.norm() / f.norm() - 1.0).abs();
-        let mut dph = (t.arg() - f.arg()).to_degrees();
-        dph = (dph + 180.0).rem_euclid(360.0) - 180.0;
-        eprintln!(
-            "{:?} {freq_hz} Hz {name}: time {t:.4e} freq {f:.4e}: amp {amp:.2e}, phase {dph:.3}°",
-            c.law
-        );
-        assert!(
-            amp < tol_amp && dph.abs() < tol_deg,
-            "{name} at {freq_hz} Hz: {t} vs {f}"
-        );
-    }
-}
-
-fn energy_balance(law: LawKind) {
-    // 20 periods of the reference ripple at 600 Hz between fades, from rest to rest (the
-    // run continues 0.25 s after the ripple; the fitted rail's slow poles still hold a
-    // static deflection then, so F0·u(T) ≠ 0 and only f = F − F0 is compared with Parseval). drive + kick = friction + rail + ΔU_H to 1e-3
-    // of the total, and the rail's work equals its dissipation from the spectrum of the
-    // loads, (1/π)∫ω fᴴ(−Im H_fit)f dω (Parseval), to 1e-3 of it.
-    let m = Model::reference();
-    let v = m.operating.speed_m_s;
-    let lambda = v / 600.0;
-    let pass = Pass::new(
-        &m,
-        fit(),
-        ripple(5e-6, 0.33e-3, lambda, Some(20.0)),
-        PassOptions {
-            law,
-            step_s: 1e-5,
-            duration_s: 0.35,
-            record_every: 1000,
-            fastsim_form: FastsimForm::Fused,
-            fastsim_iteration: FastsimIteration::Linearised,
-            ..Default::default()
-        },
-    )
-    .unwrap()
-    .keep_rail_loads(true);
-    let out = pass.run(&mut go()).unwrap();
-    let e = out.energy;
-    let total = e.drive_j.abs();
-    eprintln!(
-        "{e:?}, imbalance {:.3e} of total, {:.3e} of rail",
-        e.imbalance_j() / total,
-        e.imbalance_j() / e.rail_j
-    );
-    assert!(e.imbalance_j().abs() < 1e-3 * total);
-    // Parseval with the FOH spectrum f̂(ω) = h·DFT·sinc²(ωh/2).
-    let loads = out.rail_load_history.unwrap();
-    let h = pass.step().0;
-    let diss = rail_dissipation_parseval(&loads, h, fit());
-    eprintln!(
-        "rail work {:.6} J (fluctuation {:.6} J), Parseval {:.6} J",
-        e.rail_j, e.rail_fluctuation_j, diss
-    );
-    assert!(((e.rail_fluctuation_j - diss) / diss).abs() < 1e-3);
+    check(&fastsim_in_stick((
+        FastsimForm::Fused,
+        FastsimIteration::Linearised,
+    )));
 }
 
 #[test]

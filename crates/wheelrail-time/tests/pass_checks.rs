@@ -7,23 +7,15 @@ use wheelrail::Model;
 use wheelrail_time::creep::{FastsimForm, LawKind};
 use wheelrail_time::pass::{FastsimIteration, Pass, PassOptions};
 use wheelrail_time::rail::RailFit;
-use wheelrail_time::roughness::{Profile, Ripple, Roughness};
+use wheelrail_time::roughness::Profile;
 use wheelrail_time::vfit::RationalFit;
 use wheelrail_time::Error;
 
 use crate::common::reference_fit as fit;
 
-use crate::common::{fastsim_scheme, go, rail_dissipation_parseval};
-
-fn ripple(delta: f64, psi: f64, lambda: f64, periods: Option<f64>) -> Roughness {
-    Roughness::Ripple(Ripple {
-        displacement_m: delta,
-        rotation_rad: psi,
-        wavelength_m: lambda,
-        ramp_periods: 3.0,
-        periods,
-    })
-}
+use crate::common::{
+    broadband, deviations, fastsim_scheme, go, rail_dissipation_parseval, ripple, Scheme,
+};
 
 #[test]
 fn second_order_in_the_step() {
@@ -170,14 +162,14 @@ fn loss_of_contact_matches_an_independent_oscillator() {
 
 #[test]
 fn energy_balance_over_a_pass() {
-    energy_balance(LawKind::FullSlip { tabulated: true }, false);
+    energy_balance(LawKind::FullSlip { tabulated: true }, fastsim_scheme(false));
 }
 
 #[test]
 fn energy_balance_over_a_pass_with_fastsim() {
     // The same closure with transient FASTSIM (20 × 20, the default form of time_domain.md
     // §3.5 g): the identity of §4.3 holds for any law.
-    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 }, false);
+    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 }, fastsim_scheme(false));
 }
 
 #[test]
@@ -185,10 +177,11 @@ fn energy_balance_over_a_pass_with_the_fast_fastsim_scheme() {
     // The same with FASTSIM's fast scheme (`Merged`, one evaluation per step,
     // time_domain.md §3.5 h): the forces used by the dynamics are those of the linearised
     // law, so the closure holds as for any law.
-    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 }, true);
+    energy_balance(LawKind::Fastsim { nx: 20, ny: 20 }, fastsim_scheme(true));
 }
 
-fn energy_balance(law: LawKind, fast: bool) {
+/// The energy closure of time_domain.md §4.3 over a pass with `law` and FASTSIM `scheme`.
+pub(crate) fn energy_balance(law: LawKind, scheme: Scheme) {
     // 20 periods of the reference ripple at 600 Hz between fades, from rest to rest (the
     // run continues 0.25 s after the ripple; the fitted rail's slow poles still hold a
     // static deflection then, so F0·u(T) ≠ 0 and only f = F − F0 is compared with Parseval). drive + kick = friction + rail + ΔU_H to 1e-3
@@ -206,8 +199,8 @@ fn energy_balance(law: LawKind, fast: bool) {
             step_s: 1e-5,
             duration_s: 0.35,
             record_every: 1000,
-            fastsim_form: fastsim_scheme(fast).0,
-            fastsim_iteration: fastsim_scheme(fast).1,
+            fastsim_form: scheme.0,
+            fastsim_iteration: scheme.1,
             ..Default::default()
         },
     )
@@ -322,55 +315,20 @@ fn fastsim_forms_agree_on_the_broadband_pass() {
     // reference sub-step form (the same scheme, so the tolerances are far below the
     // brief's 1e-3 P0): P, Q_x, Q_y within 1e-6 of P0, M_z within 1e-6 of P0 × 10 mm (≥ the
     // contact half-width b), the slip fraction within one cell, the same mean iterations.
-    let m = Model::reference();
-    let bands: Vec<(i32, f64)> = (-17..=-8).map(|n| (n, 0.0)).collect();
-    let rough = Roughness::from_spectrum(&bands, 4, 1, 66.0).unwrap();
-    let run = |form: FastsimForm| {
-        let pass = Pass::new(
-            &m,
-            fit(),
-            rough.clone(),
-            PassOptions {
-                law: LawKind::Fastsim { nx: 50, ny: 50 },
-                step_s: 1e-5,
-                duration_s: 0.003,
-                fastsim_form: form,
-                ..Default::default()
-            },
-        )
-        .unwrap();
-        pass.run(&mut go()).unwrap()
-    };
+    let run = |form: FastsimForm| broadband(form, FastsimIteration::Chord, 0.003);
     let reference = run(FastsimForm::Substeps);
-    let p0 = m.operating.load_n;
-    let b0 = 0.01; // ≥ the contact's half-width b (m), the scale of M_z / P
     for form in [
         FastsimForm::Flat,
         FastsimForm::Strips,
         FastsimForm::Buffered,
     ] {
         let out = run(form);
-        let (h, r) = (&out.history, &reference.history);
-        assert_eq!(h.p_n.len(), r.p_n.len());
-        let dev = |a: &[f64], b: &[f64]| {
-            a.iter()
-                .zip(b)
-                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-        };
-        let d = [
-            dev(&h.p_n, &r.p_n) / p0,
-            dev(&h.qx_n, &r.qx_n) / p0,
-            dev(&h.qy_n, &r.qy_n) / p0,
-            dev(&h.mz_nm, &r.mz_nm) / (p0 * b0),
-        ];
+        let (d, ds) = deviations(&out, &reference);
         eprintln!("{form:?}: largest deviations / P0 (P, Qx, Qy, Mz/b0) {d:?}");
         assert!(d.iter().all(|x| *x < 1e-6), "{form:?}: {d:?}");
         // one cell of 50 strips × ≥ 50 cells
-        assert!(
-            dev(&h.slip_fraction, &r.slip_fraction) <= 1.0 / 2500.0,
-            "{form:?}"
-        );
-        assert!(h.slip_fraction.iter().any(|s| *s > 0.0));
+        assert!(ds <= 1.0 / 2500.0, "{form:?}");
+        assert!(out.history.slip_fraction.iter().any(|s| *s > 0.0));
         assert!((out.summary.mean_iterations - reference.summary.mean_iterations).abs() < 0.01);
     }
 }
@@ -383,29 +341,7 @@ fn fast_fastsim_scheme_matches_the_reference_on_the_broadband_pass() {
     // both) against the reference (`Substeps`, the chord iteration to 1e-7 P0): P, Q_x,
     // Q_y within 1e-3 P0, M_z within 1e-3 P0 × 10 mm, the slip fraction within one cell
     // per strip (ny / the 50 × 50 grid's ≥ 2500 patch cells = 0.02).
-    let m = Model::reference();
-    let bands: Vec<(i32, f64)> = (-17..=-8).map(|n| (n, 0.0)).collect();
-    let rough = Roughness::from_spectrum(&bands, 4, 1, 66.0).unwrap();
-    let run = |form: FastsimForm, single: FastsimIteration| {
-        let pass = Pass::new(
-            &m,
-            fit(),
-            rough.clone(),
-            PassOptions {
-                law: LawKind::Fastsim { nx: 50, ny: 50 },
-                step_s: 1e-5,
-                duration_s: 0.05,
-                fastsim_form: form,
-                fastsim_iteration: single,
-                ..Default::default()
-            },
-        )
-        .unwrap();
-        pass.run(&mut go()).unwrap()
-    };
-    let reference = run(FastsimForm::Substeps, FastsimIteration::Chord);
-    let p0 = m.operating.load_n;
-    let b0 = 0.01;
+    let reference = broadband(FastsimForm::Substeps, FastsimIteration::Chord, 0.05);
     let mut bad = false;
     for (form, single) in [
         (FastsimForm::Merged, FastsimIteration::Chord),
@@ -413,21 +349,8 @@ fn fast_fastsim_scheme_matches_the_reference_on_the_broadband_pass() {
         (FastsimForm::Flat, FastsimIteration::Corrected),
         (FastsimForm::Merged, FastsimIteration::Corrected),
     ] {
-        let out = run(form, single);
-        let (h, r) = (&out.history, &reference.history);
-        assert_eq!(h.p_n.len(), r.p_n.len());
-        let dev = |a: &[f64], b: &[f64]| {
-            a.iter()
-                .zip(b)
-                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-        };
-        let d = [
-            dev(&h.p_n, &r.p_n) / p0,
-            dev(&h.qx_n, &r.qx_n) / p0,
-            dev(&h.qy_n, &r.qy_n) / p0,
-            dev(&h.mz_nm, &r.mz_nm) / (p0 * b0),
-        ];
-        let ds = dev(&h.slip_fraction, &r.slip_fraction);
+        let out = broadband(form, single, 0.05);
+        let (d, ds) = deviations(&out, &reference);
         eprintln!(
             "{form:?}, {single:?}: largest deviations / P0 (P, Qx, Qy, Mz/b0) {d:?}; \
              slip fraction {ds:.2e}; evaluations per step {:.3} (reference {:.3})",

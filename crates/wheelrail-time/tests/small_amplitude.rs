@@ -16,16 +16,16 @@ use wheelrail_time::creep::{Friction, LawKind};
 use wheelrail_time::pass::{Pass, PassOptions};
 use wheelrail_time::roughness::{Ripple, Roughness};
 
-use crate::common::{causal, causal_fit as fit, fastsim_scheme};
+use crate::common::{causal, causal_fit as fit, fastsim_scheme, Scheme};
 
-struct Case {
-    model: Model,
-    law: LawKind,
-    friction: Option<Friction>,
-    reference: ContactModel,
-    /// FASTSIM's fast scheme: `Merged` and the `Corrected` iteration (time_domain.md §3.5 h,
-    /// §4.1).
-    fast: bool,
+/// One small-amplitude case: the deck, the law of the pass, its friction, the frequency-domain
+/// model it is compared with, and FASTSIM's scheme (time_domain.md §3.5, §4.1).
+pub(crate) struct Case {
+    pub model: Model,
+    pub law: LawKind,
+    pub friction: Option<Friction>,
+    pub reference: ContactModel,
+    pub scheme: Scheme,
 }
 
 fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
@@ -45,8 +45,8 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
         step_s: 1e-5,
         duration_s: 0.3,
         record_every: 1000,
-        fastsim_form: fastsim_scheme(c.fast).0,
-        fastsim_iteration: fastsim_scheme(c.fast).1,
+        fastsim_form: c.scheme.0,
+        fastsim_iteration: c.scheme.1,
         ..Default::default()
     };
     let pass = Pass::new(m, fit(), rough, opts).unwrap();
@@ -124,7 +124,7 @@ fn compare(c: &Case, freq_hz: f64, tol_amp: f64, tol_deg: f64) {
 }
 
 /// Every law at 100, 400 and 1000 Hz: 1 % in amplitude, 1° in phase (issue 13 §1).
-fn check(c: &Case) {
+pub(crate) fn check(c: &Case) {
     for f in [100.0, 400.0, 1000.0] {
         compare(c, f, 0.01, 1.0);
     }
@@ -134,9 +134,8 @@ fn check(c: &Case) {
 /// With spin the simplified theory always slips at the trailing edge (time_domain.md §9), so
 /// the comparison is made with no steady creepage and μ = 1000 (slip zone ∝ 1/μ, 0.04 % of
 /// the patch); transient FASTSIM in full stick is the brush model (contact.md §3.5).
-/// `fast`: FASTSIM's fast scheme (`Merged`, the `Corrected` iteration, time_domain.md §3.5 h,
-/// §4.1).
-fn fastsim_in_stick(fast: bool) -> Case {
+/// `scheme`: FASTSIM's form and iteration (time_domain.md §3.5, §4.1).
+pub(crate) fn fastsim_in_stick(scheme: Scheme) -> Case {
     let mut m = Model::reference();
     m.operating.creepage_longitudinal = 0.0;
     m.operating.creepage_lateral = 0.0;
@@ -148,7 +147,7 @@ fn fastsim_in_stick(fast: bool) -> Case {
         law: LawKind::Fastsim { nx: 30, ny: 30 },
         friction: None,
         reference: ContactModel::LowSpin,
-        fast,
+        scheme,
     }
 }
 
@@ -159,7 +158,7 @@ fn full_slip_matches_the_linear_loop() {
         law: LawKind::FullSlip { tabulated: true },
         friction: None,
         reference: ContactModel::HighSpin,
-        fast: false,
+        scheme: fastsim_scheme(false),
     });
 }
 
@@ -179,16 +178,16 @@ fn kalker_lag_matches_the_tangent_low_spin_loop_with_lag() {
         },
         friction: None,
         reference: ContactModel::LowSpin,
-        fast: false,
+        scheme: fastsim_scheme(false),
     });
 }
 
 #[test]
 fn fastsim_fast_scheme_matches_the_brush_transient_low_spin_loop() {
-    check(&fastsim_in_stick(true));
+    check(&fastsim_in_stick(fastsim_scheme(true)));
 }
 
 #[test]
 fn fastsim_matches_the_brush_transient_low_spin_loop() {
-    check(&fastsim_in_stick(false));
+    check(&fastsim_in_stick(fastsim_scheme(false)));
 }
