@@ -592,6 +592,23 @@ impl Law {
                 &src_state.ty[j * n..(j + 1) * n],
             )
         };
+        // What the state shift needs (time_domain.md §3.5 i): the strips' projection factors,
+        // bulk ranges and patches, with this evaluation's constants.
+        let shift_data =
+            |g: Vec<f64>, ranges: Vec<[isize; 4]>, patches: Vec<[isize; 2]>| Sensitivity {
+                g,
+                ranges,
+                patches,
+                a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                input: *fin,
+                cells: n,
+                l: sh.l,
+                fup: 0.5 * dx * m as f64,
+                mu,
+                dmu,
+                nxy,
+                v,
+            };
         let mut sens = None;
         let sums: Vec<StripSums> = if form == FastsimForm::Fused {
             // The final patch of each strip written once, zeros around it (time_domain.md
@@ -629,20 +646,7 @@ impl Law {
             st.tx = tx;
             st.ty = ty;
             if sensitivity {
-                sens = Some(Sensitivity {
-                    g: gv,
-                    ranges,
-                    patches,
-                    a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
-                    input: *fin,
-                    cells: n,
-                    l: sh.l,
-                    fup: 0.5 * dx * m as f64,
-                    mu,
-                    dmu,
-                    nxy,
-                    v,
-                });
+                sens = Some(shift_data(gv, ranges, patches));
             }
             sums
         } else if form == FastsimForm::Flat && sensitivity && jacobian {
@@ -670,20 +674,7 @@ impl Law {
                 ]);
                 patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
             }
-            sens = Some(Sensitivity {
-                g: gv,
-                ranges,
-                patches,
-                a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
-                input: *fin,
-                cells: n,
-                l: sh.l,
-                fup: 0.5 * dx * m as f64,
-                mu,
-                dmu,
-                nxy,
-                v,
-            });
+            sens = Some(shift_data(gv, ranges, patches));
             sums
         } else if form == FastsimForm::Flat {
             let mut scr = Scratch::new(n, m);

@@ -218,14 +218,9 @@ pub(super) fn newton_track_scalar<const NW: usize>(
         let mut done = false;
         for _ in 1..MAX_NEWTON {
             let (f, df, mag, sr) = det_fast(sec, wj, z);
-            let step = f * recip(df + f * sr);
-            if !step.is_finite() {
-                return None;
-            }
-            let r = abs1(f) / mag;
-            let small = abs1(step) <= 1e-8 * abs1(z);
-            z -= step;
-            if small && r <= NEWTON_RESIDUAL {
+            let (next, stop) = newton_update(z, f, df, mag, sr)?;
+            z = next;
+            if let Some(r) = stop {
                 res[p] = r;
                 done = true;
                 break;
