@@ -7,6 +7,7 @@
 mod architecture;
 mod bay_average;
 mod contact_full_slip;
+mod contact_full_slip_independent;
 mod contact_geometry;
 mod contact_kalker;
 mod contact_low_spin;
