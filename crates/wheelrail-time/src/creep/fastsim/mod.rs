@@ -312,6 +312,8 @@ impl Law {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sensitivity {
     g: Vec<f64>,
+    /// Per cell r = g/(μp_z)² in slip, 0 in stick (time_domain.md §3.5 j).
+    r: Vec<f64>,
     ranges: Vec<[isize; 4]>,
     /// Per strip, the patch [lo, hi] at t_k, k = 0 … m (strip-major), and a at t_k.
     patches: Vec<[isize; 2]>,
@@ -327,14 +329,16 @@ pub struct Sensitivity {
 }
 
 /// The shift of one cell (time_domain.md §3.5 i): δτ = u in stick (g < 0), else
-/// g(I − e eᵀ)u + τ(radial + δP/P (1/3 + (2/3) q/(1 − η² − q))), q = x²/a², e = τ/|τ|
-/// (zero for τ = 0); selects, no branches.
+/// g(I − e eᵀ)u + τ(radial + δP/P (1/3 + (2/3) q/(1 − η² − q))), q = x²/a², e = τ/|τ|;
+/// g e eᵀ = r τ τᵀ with r = g/(μp_z)² (|τ| = μp_z in slip; §3.5 j), so one division per
+/// cell (the load term's); selects, no branches.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn shift_cell(
     tx: f64,
     ty: f64,
     g: f64,
+    r: f64,
     ux: f64,
     uy: f64,
     x: f64,
@@ -343,16 +347,76 @@ fn shift_cell(
     radial: f64,
     dlnp: f64,
 ) -> (f64, f64) {
-    let t2 = tx * tx + ty * ty;
-    let eu = (tx * ux + ty * uy) / if t2 > 0.0 { t2 } else { 1.0 };
+    let eu = (tx * ux + ty * uy) * r;
     let q = x * x * ia2;
     let rim = rim0 - q;
     let rim = if rim > 1e-3 { rim } else { 1e-3 };
     let rad = radial + dlnp * (1.0 / 3.0 + 2.0 / 3.0 * q / rim);
-    let sx = g * (ux - tx * eu) + tx * rad;
-    let sy = g * (uy - ty * eu) + ty * rad;
+    let sx = g * ux - tx * eu + tx * rad;
+    let sy = g * uy - ty * eu + ty * rad;
     let stick = g < 0.0;
     (if stick { ux } else { sx }, if stick { uy } else { sy })
+}
+
+/// The constants of the bulk of one strip's state shift (time_domain.md §3.5 i): cell c at
+/// x = (half − (p0 + c))Δx, u = (ux, ay + by x).
+struct BulkShift {
+    half: f64,
+    p0: f64,
+    dx: f64,
+    ux: f64,
+    ay: f64,
+    by: f64,
+    rim0: f64,
+    ia2: f64,
+    radial: f64,
+    dlnp: f64,
+}
+
+impl BulkShift {
+    /// The shift of the cells (tx, ty) with factors `gs` (branch-free, it vectorises), in
+    /// its AVX2 compilation where the processor has it (time_domain.md §3.5 j; the same
+    /// bits).
+    fn run(&self, tx: &mut [f64], ty: &mut [f64], gr: (&[f64], &[f64])) {
+        #[cfg(target_arch = "x86_64")]
+        if simd::avx2() {
+            // SAFETY: the processor has AVX2 (checked at run time just above).
+            return unsafe { self.run_avx2(tx, ty, gr) };
+        }
+        self.body(tx, ty, gr);
+    }
+
+    /// [`BulkShift::body`] compiled with AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn run_avx2(&self, tx: &mut [f64], ty: &mut [f64], gr: (&[f64], &[f64])) {
+        self.body(tx, ty, gr);
+    }
+
+    #[inline(always)]
+    fn body(&self, tx: &mut [f64], ty: &mut [f64], (gs, rs): (&[f64], &[f64])) {
+        let n = gs.len();
+        let (tx, ty, rs) = (&mut tx[..n], &mut ty[..n], &rs[..n]);
+        for c in 0..n {
+            let x = (self.half - (self.p0 + c as f64)) * self.dx;
+            let uy = self.ay + self.by * x;
+            let (dtx, dty) = shift_cell(
+                tx[c],
+                ty[c],
+                gs[c],
+                rs[c],
+                self.ux,
+                uy,
+                x,
+                self.rim0,
+                self.ia2,
+                self.radial,
+                self.dlnp,
+            );
+            tx[c] += dtx;
+            ty[c] += dty;
+        }
+    }
 }
 
 impl Sensitivity {
@@ -464,15 +528,23 @@ impl Law {
                     -(sens.fup * d[2] * il3),
                 );
                 let (a, b) = (row + p0 as usize, row + p1 as usize + 1);
-                let (tx, ty, gs) = (&mut out.tx[a..b], &mut out.ty[a..b], &sens.g[a..b]);
-                for c in 0..gs.len() {
-                    let x = (half - (p0 as f64 + c as f64)) * dx;
-                    let uy = ay + by * x;
-                    let (dtx, dty) =
-                        shift_cell(tx[c], ty[c], gs[c], ux, uy, x, rim0, ia2, radial, dlnp);
-                    tx[c] += dtx;
-                    ty[c] += dty;
-                }
+                let bulk = BulkShift {
+                    half,
+                    p0: p0 as f64,
+                    dx,
+                    ux,
+                    ay,
+                    by,
+                    rim0,
+                    ia2,
+                    radial,
+                    dlnp,
+                };
+                bulk.run(
+                    &mut out.tx[a..b],
+                    &mut out.ty[a..b],
+                    (&sens.g[a..b], &sens.r[a..b]),
+                );
             }
             for i in (lo..p0.min(hi + 1)).chain((p1 + 1).max(lo)..=hi) {
                 let iu = i as usize;
@@ -508,6 +580,7 @@ impl Law {
                     out.tx[k],
                     out.ty[k],
                     sens.g[k],
+                    sens.r[k],
                     ux,
                     uy,
                     xc(i),
@@ -541,6 +614,27 @@ impl Law {
 }
 
 mod paths;
+
+/// Run-time choice of the AVX2 compilations of the hot loops (time_domain.md §3.5 j).
+pub(super) mod simd {
+    #[cfg(test)]
+    thread_local! {
+        /// Tests: force the baseline compilation on this thread.
+        pub(crate) static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    }
+
+    /// Whether the AVX2 compilations run: the processor has AVX2 (detected once by the
+    /// standard library and cached) and, in tests, the baseline is not forced.
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    pub(crate) fn avx2() -> bool {
+        #[cfg(test)]
+        if BASELINE.with(|b| b.get()) {
+            return false;
+        }
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+}
 
 #[cfg(test)]
 mod tests;

@@ -226,6 +226,8 @@ struct Scratch {
     steps: Vec<StripStep>,
     bufs: [Vec<f64>; 4],
     trial: [Vec<f64>; 2],
+    /// The fused form's per-cell terms of the last sub-step (`fused::cell_terms`).
+    cells: [Vec<f64>; 7],
 }
 
 impl Scratch {
@@ -234,6 +236,15 @@ impl Scratch {
             steps: vec![StripStep::default(); m + 1],
             bufs: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             trial: [vec![0.0; n], vec![0.0; n]],
+            cells: Default::default(),
+        }
+    }
+
+    /// As [`Scratch::new`], with the fused form's per-cell buffers.
+    fn fused(n: usize, m: usize) -> Self {
+        Scratch {
+            cells: std::array::from_fn(|_| vec![0.0; n]),
+            ..Scratch::new(n, m)
         }
     }
 }
@@ -249,7 +260,7 @@ fn strip<const FLAT: bool>(
     src: (&[f64], &[f64]),
     dst: (&mut [f64], &mut [f64]),
     scr: &mut Scratch,
-    gs: Option<&mut [f64]>,
+    gs: Option<(&mut [f64], &mut [f64])>,
 ) -> StripSums {
     let (m, dx) = (sh.m, sh.dx);
     let eta = strip_steps(sh, j, &mut scr.steps);
@@ -336,7 +347,7 @@ fn strip_sums(
     fb: (&[f64], &[f64]),
     tr: (&[f64], &[f64]),
     dst: (&mut [f64], &mut [f64]),
-    mut gs: Option<&mut [f64]>,
+    mut gs: Option<(&mut [f64], &mut [f64])>,
 ) -> StripSums {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
     let yn = sh.bn * eta;
@@ -417,8 +428,9 @@ fn strip_sums(
             sums.f[0] += f;
             sums.f[1] += f * x;
             sums.f[2] += f * (x * x);
-            if let Some(g) = gs.as_deref_mut() {
+            if let Some((g, r)) = gs.as_mut() {
                 g[lo + c] = fused::STICK;
+                r[lo + c] = 0.0;
             }
             continue;
         }
@@ -426,9 +438,15 @@ fn strip_sums(
         let int = 1.0 / t2.sqrt().max(1e-300);
         let e = [ttx * int, tty * int];
         let rr = bound * int;
-        if let Some(g) = gs.as_deref_mut() {
-            // the projection factor for the state shift (time_domain.md §3.5 i)
+        if let Some((g, r)) = gs.as_mut() {
+            // the projection factors for the state shift (time_domain.md §3.5 i, j)
             g[lo + c] = rr;
+            r[lo + c] = rr
+                / if bound * bound > 1e-300 {
+                    bound * bound
+                } else {
+                    1e-300
+                };
         }
         let pm = [
             [rr * (1.0 - e[0] * e[0]), -rr * e[0] * e[1]],
@@ -595,27 +613,31 @@ impl Law {
         // What the state shift needs (time_domain.md §3.5 i): the strips' projection factors,
         // bulk ranges and patches, with this evaluation's constants.
         let shift_data =
-            |g: Vec<f64>, ranges: Vec<[isize; 4]>, patches: Vec<[isize; 2]>| Sensitivity {
-                g,
-                ranges,
-                patches,
-                a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
-                input: *fin,
-                cells: n,
-                l: sh.l,
-                fup: 0.5 * dx * m as f64,
-                mu,
-                dmu,
-                nxy,
-                v,
+            |g: Vec<f64>, r: Vec<f64>, ranges: Vec<[isize; 4]>, patches: Vec<[isize; 2]>| {
+                Sensitivity {
+                    g,
+                    r,
+                    ranges,
+                    patches,
+                    a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                    input: *fin,
+                    cells: n,
+                    l: sh.l,
+                    fup: 0.5 * dx * m as f64,
+                    mu,
+                    dmu,
+                    nxy,
+                    v,
+                }
             };
         let mut sens = None;
         let sums: Vec<StripSums> = if form == FastsimForm::Fused {
             // The final patch of each strip written once, zeros around it (time_domain.md
             // §3.5 i); the projection factors kept for the state shift if asked for.
-            let mut scr = Scratch::new(n, m);
+            let mut scr = Scratch::fused(n, m);
             let (mut tx, mut ty) = (Vec::with_capacity(n * ny), Vec::with_capacity(n * ny));
             let mut gv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
+            let mut rv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
             let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
             let mut sums = Vec::with_capacity(ny);
@@ -632,12 +654,15 @@ impl Law {
                     if sensitivity {
                         gv.resize(j * n + lo, 0.0);
                         gv.extend_from_slice(&scr.trial[0][lo..=hi]);
+                        rv.resize(j * n + lo, 0.0);
+                        rv.extend_from_slice(&scr.trial[1][lo..=hi]);
                     }
                 }
                 tx.resize((j + 1) * n, 0.0);
                 ty.resize((j + 1) * n, 0.0);
                 if sensitivity {
                     gv.resize((j + 1) * n, 0.0);
+                    rv.resize((j + 1) * n, 0.0);
                     ranges.push(r);
                     patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
                 }
@@ -646,7 +671,7 @@ impl Law {
             st.tx = tx;
             st.ty = ty;
             if sensitivity {
-                sens = Some(shift_data(gv, ranges, patches));
+                sens = Some(shift_data(gv, rv, ranges, patches));
             }
             sums
         } else if form == FastsimForm::Flat && sensitivity && jacobian {
@@ -654,17 +679,20 @@ impl Law {
             // (time_domain.md §3.5 i).
             let mut scr = Scratch::new(n, m);
             let mut gv = vec![0.0; n * ny];
+            let mut rv = vec![0.0; n * ny];
             let mut ranges = Vec::with_capacity(ny);
             let mut patches = Vec::with_capacity(ny * (m + 1));
             let mut sums = Vec::with_capacity(ny);
-            for (j, ((tx, ty), g)) in st
+            for (j, (((tx, ty), g), r)) in st
                 .tx
                 .chunks_mut(n)
                 .zip(st.ty.chunks_mut(n))
                 .zip(gv.chunks_mut(n))
+                .zip(rv.chunks_mut(n))
                 .enumerate()
             {
-                sums.push(strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, Some(g)));
+                let gr = Some((g, r));
+                sums.push(strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, gr));
                 let (sm, so) = (&scr.steps[m], &scr.steps[m - 1]);
                 ranges.push([
                     sm.lo,
@@ -674,7 +702,7 @@ impl Law {
                 ]);
                 patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
             }
-            sens = Some(shift_data(gv, ranges, patches));
+            sens = Some(shift_data(gv, rv, ranges, patches));
             sums
         } else if form == FastsimForm::Flat {
             let mut scr = Scratch::new(n, m);

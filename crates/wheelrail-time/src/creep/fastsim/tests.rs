@@ -258,3 +258,84 @@ fn the_state_shift_is_the_linearised_law() {
         assert!(errs[2] < 0.1 * sizes[2], "μ {mu}: {errs:?} vs {sizes:?}");
     }
 }
+
+/// The AVX2 compilations of the fused step and of the state shift's bulk (time_domain.md
+/// §3.5 j) give the same bits as the baseline compilation of the same source: 60 steps of
+/// stick, partial and full slip with spin, falling friction, a growing patch and a loss of
+/// contact, each evaluated with its Jacobian and sensitivity and its state shifted to a
+/// nearby input, on 50 × 50, 7 × 9 and 2 × 12 (m = 1). On a processor without AVX2 both runs
+/// take the baseline (the test then checks nothing beyond determinism).
+#[test]
+fn avx2_and_baseline_compilations_give_the_same_bits() {
+    let m = Model::reference();
+    let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
+    let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
+    #[cfg(target_arch = "x86_64")]
+    eprintln!("AVX2: {}", std::arch::is_x86_feature_detected!("avx2"));
+    for (nx, ny, mu, falling) in [(50, 50, 0.3, false), (7, 9, 0.3, true), (2, 12, 1e3, false)] {
+        let friction = if falling {
+            Friction::Falling {
+                static_mu: mu,
+                kinetic_mu: 0.6 * mu,
+                decay_speed_m_s: 0.5,
+            }
+        } else {
+            Friction::Constant(mu)
+        };
+        let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
+        law.fastsim_form = FastsimForm::Fused;
+        let h = 1e-5;
+        let inp = |t: usize, d: f64| {
+            let s = t as f64;
+            let p = if (40..43).contains(&t) {
+                0.0
+            } else {
+                5e4 * (1.0 + 0.7 * (0.31 * s).sin()) + 30.0 * d
+            };
+            let r = (p / 5e4).cbrt();
+            CreepInput {
+                xi: [
+                    1.5e-3 * (0.17 * s).sin() + 1e-5 * d,
+                    -8e-4 + 1e-3 * (0.23 * s).cos() - 2e-5 * d,
+                    0.3 * (0.11 * s).sin() + 0.01 * d,
+                ],
+                load_n: p,
+                semi_axes_m: [a0 * r, b0 * r],
+            }
+        };
+        let run = |baseline: bool| {
+            super::simd::BASELINE.with(|b| b.set(baseline));
+            let (_, mut st) = law.steady(&inp(0, 0.0), h).unwrap();
+            let mut bits: Vec<u64> = vec![];
+            for t in 1..60 {
+                let (o, s, sens) = law
+                    .evaluate_with_sensitivity(&st, &inp(t, 0.0), h, true)
+                    .unwrap();
+                bits.extend(
+                    o.q.iter()
+                        .chain(o.d_xi.iter().flatten())
+                        .map(|v| v.to_bits()),
+                );
+                bits.extend(o.d_load.iter().map(|v| v.to_bits()));
+                bits.push(o.slip_power_w.to_bits());
+                bits.push(o.slip_fraction.to_bits());
+                st = match sens {
+                    Some(sens) => law.shift_state(s, &sens, &inp(t, 1.0)),
+                    None => s,
+                };
+                if let LawState::Fastsim(f) = &st {
+                    bits.extend(f.tx.iter().chain(&f.ty).map(|v| v.to_bits()));
+                }
+            }
+            super::simd::BASELINE.with(|b| b.set(false));
+            bits
+        };
+        let (fast, base) = (run(false), run(true));
+        assert_eq!(fast.len(), base.len());
+        let first = fast.iter().zip(&base).position(|(a, b)| a != b);
+        assert!(
+            first.is_none(),
+            "nx {nx} ny {ny}: first difference at {first:?}"
+        );
+    }
+}
