@@ -5,7 +5,8 @@
 //! (s), and for FASTSIM the form `flat` (default), `strips`, `buffered`, `substeps`,
 //! `merged` or `fused` (time_domain.md §3.5 f, g, h, i) as the third argument and the iteration `linearised`
 //! or `corrected` (§4.1; default the chord iteration) as the fourth; prints the number of steps, the mean iterations and the
-//! last contact force so nothing is optimised away.
+//! last contact force so nothing is optimised away, and a bitwise digest of the recorded
+//! forces and slip fraction (to compare two builds).
 use std::ops::ControlFlow;
 
 use wheelrail::Model;
@@ -16,10 +17,19 @@ use wheelrail_time::roughness::Roughness;
 use wheelrail_time::Result;
 
 #[inline(never)]
-fn measured_pass(pass: &Pass) -> Result<(usize, f64, f64)> {
+fn measured_pass(pass: &Pass) -> Result<(usize, f64, f64, u64)> {
     let out = pass.run(&mut |_| ControlFlow::Continue(()))?;
-    let p = out.history.p_n.last().copied().unwrap_or(f64::NAN);
-    Ok((out.history.p_n.len(), out.summary.mean_iterations, p))
+    let h = &out.history;
+    let p = h.p_n.last().copied().unwrap_or(f64::NAN);
+    // a digest of every recorded P, Q_x, Q_y, M_z and slip fraction, bit for bit (FNV-1a),
+    // to compare builds (time_domain.md §3.5 j)
+    let digest = [&h.p_n, &h.qx_n, &h.qy_n, &h.mz_nm, &h.slip_fraction]
+        .iter()
+        .flat_map(|v| v.iter())
+        .fold(0xcbf2_9ce4_8422_2325u64, |d, x| {
+            (d ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3)
+        });
+    Ok((h.p_n.len(), out.summary.mean_iterations, p, digest))
 }
 
 fn main() -> Result<()> {
@@ -62,9 +72,9 @@ fn main() -> Result<()> {
             ..Default::default()
         },
     )?;
-    let (n, it, p) = measured_pass(&pass)?;
+    let (n, it, p, digest) = measured_pass(&pass)?;
     println!(
-        "{} s ({fastsim_form:?}, {single:?}): {n} records, {it:.3} iterations per step, last P = {p:.9e} N",
+        "{} s ({fastsim_form:?}, {single:?}): {n} records, {it:.3} iterations per step, last P = {p:.9e} N, digest {digest:016x}",
         duration_s
     );
     Ok(())

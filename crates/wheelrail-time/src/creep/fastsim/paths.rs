@@ -253,8 +253,43 @@ impl Scratch {
 /// t_{n+1} (`dst`, zero on entry; only the final patch is written), with its sums
 /// (time_domain.md §3.5 c, f). Not inlined: a unit of parallel work, and a name for the
 /// profiler.
+///
+/// With `FLAT`, compiled twice like `fused::strip_fused` (time_domain.md §3.5 j): with AVX2
+/// where the processor has it, for the baseline target otherwise; the same bits.
 #[inline(never)]
 fn strip<const FLAT: bool>(
+    sh: &Shared,
+    j: usize,
+    src: (&[f64], &[f64]),
+    dst: (&mut [f64], &mut [f64]),
+    scr: &mut Scratch,
+    gs: Option<(&mut [f64], &mut [f64])>,
+) -> StripSums {
+    #[cfg(target_arch = "x86_64")]
+    if FLAT && super::simd::avx2() {
+        // SAFETY: the processor has AVX2 (checked at run time just above).
+        return unsafe { strip_flat_avx2(sh, j, src, dst, scr, gs) };
+    }
+    strip_body::<FLAT>(sh, j, src, dst, scr, gs)
+}
+
+/// [`strip_body`] of the branch-free form compiled with AVX2 (time_domain.md §3.5 j).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn strip_flat_avx2(
+    sh: &Shared,
+    j: usize,
+    src: (&[f64], &[f64]),
+    dst: (&mut [f64], &mut [f64]),
+    scr: &mut Scratch,
+    gs: Option<(&mut [f64], &mut [f64])>,
+) -> StripSums {
+    strip_body::<true>(sh, j, src, dst, scr, gs)
+}
+
+/// The body of [`strip`], inlined into each of its compilations.
+#[inline(always)]
+fn strip_body<const FLAT: bool>(
     sh: &Shared,
     j: usize,
     src: (&[f64], &[f64]),

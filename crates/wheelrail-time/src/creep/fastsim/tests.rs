@@ -259,11 +259,13 @@ fn the_state_shift_is_the_linearised_law() {
     }
 }
 
-/// The AVX2 compilations of the fused step and of the state shift's bulk (time_domain.md
-/// §3.5 j) give the same bits as the baseline compilation of the same source: 60 steps of
-/// stick, partial and full slip with spin, falling friction, a growing patch and a loss of
-/// contact, each evaluated with its Jacobian and sensitivity and its state shifted to a
-/// nearby input, on 50 × 50, 7 × 9 and 2 × 12 (m = 1). On a processor without AVX2 both runs
+/// The AVX2 compilations of the fused and the branch-free (default) steps and of the state
+/// shift's bulk (time_domain.md §3.5 j) give the same bits as the baseline compilation of
+/// the same source: 60 steps of stick, partial and full slip with spin, falling friction, a
+/// growing patch and a loss of contact, evaluated with the Jacobian and sensitivity and the
+/// state shifted to a nearby input (every third step without them), `Fused` on 50 × 50,
+/// 7 × 9 and 2 × 12 (m = 1), `Flat` on 50 × 50 and 7 × 9. (`Strips` runs the `Flat` strips on
+/// rayon's threads, which the thread-local switch to the baseline does not reach.) On a processor without AVX2 both runs
 /// take the baseline (the test then checks nothing beyond determinism).
 #[test]
 fn avx2_and_baseline_compilations_give_the_same_bits() {
@@ -272,7 +274,13 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
     let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
     #[cfg(target_arch = "x86_64")]
     eprintln!("AVX2: {}", std::arch::is_x86_feature_detected!("avx2"));
-    for (nx, ny, mu, falling) in [(50, 50, 0.3, false), (7, 9, 0.3, true), (2, 12, 1e3, false)] {
+    for (nx, ny, mu, falling, form) in [
+        (50, 50, 0.3, false, FastsimForm::Fused),
+        (7, 9, 0.3, true, FastsimForm::Fused),
+        (2, 12, 1e3, false, FastsimForm::Fused),
+        (50, 50, 0.3, false, FastsimForm::Flat),
+        (7, 9, 0.3, true, FastsimForm::Flat),
+    ] {
         let friction = if falling {
             Friction::Falling {
                 static_mu: mu,
@@ -283,7 +291,7 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
             Friction::Constant(mu)
         };
         let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
-        law.fastsim_form = FastsimForm::Fused;
+        law.fastsim_form = form;
         let h = 1e-5;
         let inp = |t: usize, d: f64| {
             let s = t as f64;
@@ -308,9 +316,15 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
             let (_, mut st) = law.steady(&inp(0, 0.0), h).unwrap();
             let mut bits: Vec<u64> = vec![];
             for t in 1..60 {
-                let (o, s, sens) = law
-                    .evaluate_with_sensitivity(&st, &inp(t, 0.0), h, true)
-                    .unwrap();
+                // with the sensitivity and Jacobian (the single evaluation), and every third
+                // step without either (the chord iteration's later evaluations)
+                let (o, s, sens) = if t % 3 == 0 {
+                    let (o, s) = law.evaluate(&st, &inp(t, 0.0), h, false).unwrap();
+                    (o, s, None)
+                } else {
+                    law.evaluate_with_sensitivity(&st, &inp(t, 0.0), h, true)
+                        .unwrap()
+                };
                 bits.extend(
                     o.q.iter()
                         .chain(o.d_xi.iter().flatten())
@@ -335,7 +349,7 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
         let first = fast.iter().zip(&base).position(|(a, b)| a != b);
         assert!(
             first.is_none(),
-            "nx {nx} ny {ny}: first difference at {first:?}"
+            "{form:?} nx {nx} ny {ny}: first difference at {first:?}"
         );
     }
 }
