@@ -152,9 +152,9 @@ fn sleeper_passing_line_at_v_over_l() {
     let v = model.operating.speed_m_s;
     let (p, dt, rail_w) = smooth_pass(&model, fit(), 0.25);
     // The rolling drag of track damping (review R1.5: ≥ 0 for the exact periodic track) is
-    // printed, not asserted: in the periodic state of this realisation it is −0.25 W
-    // (moving_green.md §4: the time-varying maps are not guaranteed passive; the +0.39 J of
-    // the whole pass before §2.6 was the start transient's dissipation).
+    // printed here; it is −0.24 W, and its budget is asserted in
+    // `rolling_drag_of_the_realisation_in_closed_form` (moving_green.md §4.2: the `Mean`
+    // split's O(V²) limit, not a fit or step error).
     let tail = &p[p.len() - 2000..];
     let mean = tail.iter().sum::<f64>() / tail.len() as f64;
     let n = tail.len();
