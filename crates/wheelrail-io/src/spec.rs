@@ -113,6 +113,9 @@ pub struct TimeDeck {
     pub roughness_rotation_per_displacement_per_m: f64,
     /// `[roughness]`: raised-cosine fade-in of a profile or spectrum from the run's start (m).
     pub roughness_fade_in_m: f64,
+    /// `[roughness]`: `corrugate` snaps a spectrum's sinusoids to the periodic section's
+    /// wavenumbers 2πm/L (time_domain.md §5.1); false (default): as generated.
+    pub roughness_periodic: bool,
 }
 
 impl TimeDeck {
@@ -152,6 +155,7 @@ impl TimeDeck {
             // ψ/Δ of the reference ripple (0.327 mrad / 5 µm), time_domain.md §5.1
             roughness_rotation_per_displacement_per_m: 0.327e-3 / 5e-6,
             roughness_fade_in_m: 0.25,
+            roughness_periodic: false,
         }
     }
 }
@@ -711,6 +715,10 @@ static PARAMS: &[Param] = &[
         "psi/Delta of a spectrum roughness (default that of the reference ripple)", |st| st.time.roughness_rotation_per_displacement_per_m),
     float_param!("roughness.fade_in_m", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(1000.0) }, "m",
         "raised-cosine fade-in of a profile or spectrum from the start of the run", |st| st.time.roughness_fade_in_m),
+    Param { key: "roughness.periodic", kind: Kind::Bool, unit: "-",
+        doc: "corrugate with a spectrum: snap each sinusoid's wavenumber to the nearest 2 pi m / corrugate.section_length_m (m >= 1; sinusoids on one m merged with their summed power), so the periodic section has no wrap jump and no leakage into other bands; false: the sinusoids as generated (time_domain.md 5.1)",
+        get: |st| Value::Bool(st.time.roughness_periodic),
+        set: |st, v| st.time.roughness_periodic = b(v) },
     // ---- section finite elements (issue 14; section_fe.md 9)
     Param { key: "rail.model", kind: Kind::Choice(&["hwf", "wfe"]), unit: "-",
         doc: "rail model at the railhead: hwf (Timoshenko beam + head-web-foot lateral model, track.md; Part 2) or wfe (waveguide FE of the BS113A section on the deck's support, section_fe.md 9.1; continuous support, stationary load, hysteretic damping)",

@@ -240,6 +240,54 @@ impl Roughness {
         })
     }
 
+    /// The roughness made periodic on a section of length `period_m` (m) (time_domain.md
+    /// §5.1, `roughness.periodic`): each sinusoid of a spectrum (`Sum`) has its wavenumber
+    /// snapped to the nearest 2πm/L, m ≥ 1, so the section's wrap adds no jump. Sinusoids that
+    /// land on the same m are merged into one of their summed power (amplitude √ΣA², the
+    /// phase of their sum), so each bin keeps the power sent to it rather than a random-phase
+    /// sum of it. Every other kind is returned unchanged.
+    ///
+    /// Errors: `period_m` not finite and > 0.
+    pub fn periodic_on(&self, period_m: f64) -> Result<Roughness> {
+        positive("corrugate.section_length_m", period_m)?;
+        let Roughness::Sum {
+            components,
+            rotation_per_displacement_per_m,
+        } = self
+        else {
+            return Ok(self.clone());
+        };
+        let k1 = 2.0 * PI / period_m;
+        // (m, Σ A², Σ A e^{iφ}) in the order of first appearance.
+        let mut bins: Vec<(u64, f64, (f64, f64))> = Vec::new();
+        for c in components {
+            let m = (c.wavenumber_per_m / k1).round().max(1.0) as u64;
+            let (s, co) = c.phase_rad.sin_cos();
+            let (a2, z) = (
+                c.amplitude_m * c.amplitude_m,
+                (c.amplitude_m * co, c.amplitude_m * s),
+            );
+            match bins.iter_mut().find(|b| b.0 == m) {
+                Some(b) => {
+                    b.1 += a2;
+                    b.2 = (b.2 .0 + z.0, b.2 .1 + z.1);
+                }
+                None => bins.push((m, a2, z)),
+            }
+        }
+        Ok(Roughness::Sum {
+            components: bins
+                .into_iter()
+                .map(|(m, a2, z)| Component {
+                    wavenumber_per_m: k1 * m as f64,
+                    amplitude_m: a2.sqrt(),
+                    phase_rad: z.1.atan2(z.0),
+                })
+                .collect(),
+            rotation_per_displacement_per_m: *rotation_per_displacement_per_m,
+        })
+    }
+
     /// Roughness at rail position x (m).
     pub fn at(&self, x_m: f64) -> Sample {
         match self {
@@ -391,5 +439,91 @@ mod tests {
         assert!((ms.sqrt() / 1e-6 - 1.0).abs() < 0.02, "{}", ms.sqrt());
         let r2 = Roughness::from_spectrum(&[(-10, 0.0)], 4, 7, 0.0).unwrap();
         assert_eq!(r, r2);
+    }
+
+    /// Third-octave levels (dB re 1 µm) of Δ sampled at `n` points over the periodic section
+    /// `l` (m): a direct DFT, the power of each bin summed into the bands of centre 10^{b/10} m,
+    /// edges ×10^{∓1/20} (time_domain.md §5.1, §8.4), for the bands from 2Δx to l/2.
+    fn section_levels(r: &Roughness, l: f64, n: usize) -> Vec<(i32, f64)> {
+        let d: Vec<f64> = (0..n)
+            .map(|j| r.at(j as f64 * l / n as f64).displacement_m)
+            .collect();
+        let power: Vec<f64> = (1..n / 2)
+            .map(|k| {
+                let (mut re, mut im) = (0.0, 0.0);
+                for (j, x) in d.iter().enumerate() {
+                    let a = -2.0 * PI * (k * j) as f64 / n as f64;
+                    re += x * a.cos();
+                    im += x * a.sin();
+                }
+                // one-sided: a cos of amplitude A has mean square A²/2 = 2|X_k|²/n²
+                2.0 * (re * re + im * im) / (n * n) as f64
+            })
+            .collect();
+        let lo = (10.0 * (2.0 * l / n as f64).log10()).ceil() as i32;
+        let hi = (10.0 * (l / 2.0).log10()).floor() as i32;
+        (lo..=hi)
+            .map(|b| {
+                let lc = third_octave_centre_m(b);
+                let (a, z) = (lc * 10f64.powf(-0.05), lc * 10f64.powf(0.05));
+                let p: f64 = power
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, _)| {
+                        let lam = l / (*k + 1) as f64;
+                        lam >= a && lam < z
+                    })
+                    .map(|(_, p)| p)
+                    .sum();
+                (b, 10.0 * (p.max(1e-40) / 1e-12).log10())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn periodic_spectrum_has_no_wrap_leakage() {
+        // time_domain.md §5.1, `roughness.periodic`: bands 25–100 mm (n = −16 … −10) at 0 dB
+        // re 1 µm, 4 sinusoids per band, on corrugate's default section (0.5 m, 1 mm grid).
+        // As generated, the sinusoids are not periodic on the section and the wrap's jump
+        // leaks into the bands outside them (measured: up to −14.9 dB re 1 µm); snapped to
+        // 2πm/L (sinusoids on one bin merged with their summed power) the leakage is rounding
+        // only: below −150 dB (measured −264 dB) in every band outside. Inside, the levels
+        // move only where a sinusoid near a band edge lands on a bin of the neighbouring band
+        // (0.5 m has one bin in the 63 mm band): measured 0.00, 0.00, 0.00, +0.97, −3.01,
+        // +0.97, 0.00 dB (as generated −2.24 … +1.77 dB); asserted within 4 dB.
+        let bands: Vec<(i32, f64)> = (-16..=-10).map(|b| (b, 0.0)).collect();
+        let r = Roughness::from_spectrum(&bands, 4, 3, 65.4).unwrap();
+        let (l, n) = (0.5, 500);
+        let outside = |lv: &[(i32, f64)]| {
+            lv.iter()
+                .filter(|(b, _)| !(-16..=-10).contains(b))
+                .map(|x| x.1)
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        let raw = section_levels(&r, l, n);
+        let raw_inside: Vec<f64> = raw
+            .iter()
+            .filter(|(b, _)| (-16..=-10).contains(b))
+            .map(|x| x.1)
+            .collect();
+        let snapped_r = r.periodic_on(l).unwrap();
+        let snapped = section_levels(&snapped_r, l, n);
+        let inside: Vec<f64> = snapped
+            .iter()
+            .filter(|(b, _)| (-16..=-10).contains(b))
+            .map(|x| x.1)
+            .collect();
+        eprintln!(
+            "largest level outside the bands: as generated {:.1} dB, periodic {:.1} dB re 1 µm; \
+             in-band levels as generated {raw_inside:.2?}, periodic {inside:.2?}",
+            outside(&raw),
+            outside(&snapped)
+        );
+        assert!(outside(&raw) > -60.0, "the test must see the leakage");
+        assert!(outside(&snapped) < -150.0, "{}", outside(&snapped));
+        assert!(inside.iter().all(|x| x.abs() < 4.0), "{inside:?}");
+        // Other kinds are unchanged, and the default (not periodic) is the generated profile.
+        assert_eq!(Roughness::Smooth.periodic_on(l).unwrap(), Roughness::Smooth);
+        assert!(r.periodic_on(0.0).is_err());
     }
 }

@@ -14,12 +14,14 @@ fn time_and_fe_decks_follow_their_keys() {
         "corrugate.wear_law=\"archard\"",
         "rail.wfe_element_size_m=0.02",
         "wheel.fe_max_order=6",
+        "roughness.periodic=true",
     ] {
         d.apply_set(s).expect("valid --set");
     }
     let (t, f) = (d.time_deck(), d.fe_deck());
     assert_eq!((t.record_every, t.ripple_wavelength_m), (7, 0.07));
     assert_eq!(t.wear_law, "archard");
+    assert!(t.roughness_periodic);
     assert_eq!((f.rail_h_m, f.wheel_n_max), (0.02, 6));
 }
 

@@ -155,6 +155,12 @@ pub fn prepare(deck: &Deck, model: &Model, model_name: &str, dir: &Path) -> Resu
     let a_m = Contact::new(model, CentreDistance::Undeformed)?.hertz.a_m;
     let run_m = (0.0, t.section_length_m - t.grid_spacing_m);
     let (initial, _) = deck_roughness(deck, model, &t, run_m, a_m, false)?;
+    // `roughness.periodic`: a spectrum's sinusoids snapped to the section (§5.1)
+    let initial = if t.roughness_periodic {
+        initial.periodic_on(t.section_length_m)?
+    } else {
+        initial
+    };
     Ok(CorrugateRun {
         dir: dir.to_path_buf(),
         fingerprint: json!({"model": model_name, "deck": deck.to_json()}),
