@@ -417,15 +417,8 @@ impl RailStepper {
     pub fn rest_at(&self, x_m: f64) -> RailState {
         match &self.moving {
             Some(m) => m.rest_at(x_m),
-            None => self.rest(),
+            None => self.fixed_zero(),
         }
-    }
-
-    /// The moving rail's periodic steady state under the constant total load `load` (N, N,
-    /// N m) at rail position `x_m` (m) (moving_green.md eq. 2.8 with F0 → `load`: eq. 2.10
-    /// with n = 0 only); `None` on the continuous rail.
-    pub fn rest_under(&self, x_m: f64, load: [f64; 3]) -> Option<RailState> {
-        self.moving.as_ref().map(|m| m.rest_under(x_m, load))
     }
 
     /// The moving rail's steady state at `x_m` (m), t = 0, under the periodic load
@@ -489,18 +482,41 @@ impl RailStepper {
         }
     }
 
-    /// Zero state (static equilibrium).
+    /// The zero state, in the shape of this realisation: on the continuous rail one state
+    /// per pole (its static equilibrium under F0, time_domain.md §1 item 2); on a moving rail
+    /// one per column of its maps ([`MovingStepper::zero_state`], moving_green.md §2.4),
+    /// which is *not* its equilibrium under F0 — a pass starts there from
+    /// [`RailStepper::rest_at`] or [`RailStepper::rest_periodic`] (§2.5–2.6).
     pub fn rest(&self) -> RailState {
+        match &self.moving {
+            Some(m) => m.zero_state(),
+            None => self.fixed_zero(),
+        }
+    }
+
+    /// The zero state of the poles of the fixed (bay-mean) realisation.
+    fn fixed_zero(&self) -> RailState {
         RailState {
             vertical: vec![C::new(0.0, 0.0); self.vpoles.len()],
             lateral: vec![[C::new(0.0, 0.0); 2]; self.lpoles.len()],
         }
     }
 
+    /// Whether `st` has the shape of the fixed realisation's state (its zips would otherwise
+    /// truncate silently).
+    fn fits_fixed(&self, st: &RailState) -> bool {
+        st.vertical.len() == self.vpoles.len() && st.lateral.len() == self.lpoles.len()
+    }
+
     /// Free response at t_{n+1} from state at t_n and input f_n (time_domain.md §2.5).
-    /// The fixed rail's step; on a discrete track (a moving rail) it is the step of the
-    /// bay-averaged fit — use [`RailStepper::free_at`] there.
+    /// The fixed rail's step, for a state of one state per pole; on a discrete track (a
+    /// moving rail, whose states have one per column) use [`RailStepper::free_at`] — the
+    /// bay-averaged step alone is the stepper of the fit with `moving: None`.
     pub fn free(&self, st: &RailState, f_n: [f64; 3]) -> FreeResponse {
+        debug_assert!(
+            self.fits_fixed(st),
+            "state of the fixed realisation's shape"
+        );
         let mut u = [0.0; 3];
         let mut v = [0.0; 3];
         for ((sp, r), z) in self
@@ -540,6 +556,10 @@ impl RailStepper {
     /// Advance the state from t_n to t_{n+1} with inputs f_n, f_{n+1} (the fixed rail; on
     /// a discrete track use [`RailStepper::commit_at`]).
     pub fn commit(&self, st: &mut RailState, f_n: [f64; 3], f_n1: [f64; 3]) {
+        debug_assert!(
+            self.fits_fixed(st),
+            "state of the fixed realisation's shape"
+        );
         for (sp, z) in self.vpoles.iter().zip(st.vertical.iter_mut()) {
             *z = sp.e * *z + sp.alpha * f_n[1] + sp.beta * f_n1[1];
         }
@@ -552,6 +572,10 @@ impl RailStepper {
     /// Outputs (u, u̇) of a committed state with current input f (u̇ has the feedthrough
     /// Σ R f).
     pub fn output(&self, st: &RailState, f: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+        debug_assert!(
+            self.fits_fixed(st),
+            "state of the fixed realisation's shape"
+        );
         let mut u = [0.0; 3];
         let mut v = [0.0; 3];
         for ((sp, r), z) in self

@@ -826,6 +826,140 @@ fn frozen_moving_step_is_exact_under_a_constant_load() {
     assert!(err < 1e-10, "{err}");
 }
 
+/// A realisation whose `Output` and `Input` columns are anti-periodic (ε = 1 on the series,
+/// the unit map periodic: ε_c ≠ ε_b, moving_green.md §2.5), with a periodic output column so
+/// that u_ref ≠ 0, and an odd number of lateral columns (the last alone in its state pair).
+fn mixed_eps_columns() -> Vec<TestColumn> {
+    let two_pi = 2.0 * PI;
+    let pv = C::new(-20.0, 190.0) * two_pi;
+    let pl = C::new(-35.0, 430.0) * two_pi;
+    let series = |s: f64, seed: f64| -> Vec<[C; 2]> {
+        (-2..=2)
+            .map(|m| {
+                let m = m as f64;
+                let d = s / (1.0 + m * m);
+                [
+                    C::new((1.1 * m + seed).cos(), 0.5 * (0.8 * m - seed).sin()) * d,
+                    C::new(0.3 * (m + seed).sin(), 0.7 * (0.6 * m + 2.0 * seed).cos()) * d,
+                ]
+            })
+            .collect()
+    };
+    let col = |antiperiodic, coefficients, role| Column {
+        antiperiodic,
+        coefficients,
+        role,
+    };
+    let tc = |pole, vertical, column| TestColumn {
+        pole,
+        vertical,
+        column,
+    };
+    vec![
+        tc(pv, true, col(false, series(4e-4, 0.2), Role::Output(0))),
+        tc(pv, true, col(true, series(1e-3, 0.9), Role::Output(0))),
+        tc(pv, true, col(true, series(1e-3, 1.7), Role::Input(0))),
+        tc(pl, false, col(true, series(3e-4, 0.4), Role::Output(1))),
+        tc(pl, false, col(true, series(3e-4, 2.6), Role::Input(0))),
+        tc(pl, false, col(false, series(2e-2, 1.3), Role::Symmetric)),
+    ]
+}
+
+#[test]
+fn antiperiodic_output_and_input_columns_against_the_closed_form() {
+    // moving_green.md §2.5 (2.8), (2.10), §4.1: in an anti-periodic `Output` or `Input`
+    // column only the series carries ε = 1; its unit map is periodic, so the column's input
+    // has the wavenumbers 2πm/L (Output) and it has no pair k_c + k_b = 0 in u_ref. The
+    // closed form (4.1)–(4.4) takes each map's own wavenumbers; the stepper (u_ref of
+    // `set_static_load`, the start state of `rest_at`, the step 2.7) must equal it: u_ref to
+    // 1e-12, the pass at the closed-form test's order 2 and error bounds. (With ε applied to
+    // both maps, u_ref had a spurious term and the start state a wrong input phase.)
+    let cols = mixed_eps_columns();
+    let fit = closed_form_fit(&cols);
+    let v = 27.8;
+    let cf = ClosedForm::new(&cols, closed_form_loads(true), v, 0.17);
+    let f0 = closed_form_loads(false)[0].1.map(|x| x.re);
+    let mut st = RailStepper::new(&fit, 1e-4);
+    st.set_static_load(f0, v);
+    let u_ref = st.moving().unwrap().reference_displacement();
+    eprintln!("u_ref stepper {u_ref:?}, closed form {:?}", cf.u_ref);
+    for i in 0..3 {
+        assert!(
+            (u_ref[i] - cf.u_ref[i]).abs() <= 1e-12 * cf.u_ref[i].abs().max(1e-30),
+            "u_ref[{i}] {} vs {}",
+            u_ref[i],
+            cf.u_ref[i]
+        );
+    }
+    let duration = 10.0 * BAY_M / v;
+    let mut errs = Vec::new();
+    for q in 1..3 {
+        let h = 1e-4 / f64::from(1 << q);
+        let e = closed_form_error(&cf, &fit, h, (duration / h).round() as usize);
+        eprintln!("mixed ε, h = {h:.3e} s: error u {:.3e}, u̇ {:.3e}", e.0, e.1);
+        errs.push(e);
+    }
+    let (ou, ov) = (
+        (errs[0].0 / errs[1].0).log2(),
+        (errs[0].1 / errs[1].1).log2(),
+    );
+    eprintln!("observed order: u {ou:.3}, u̇ {ov:.3}");
+    assert!(
+        (ou - 2.0).abs() < 0.3 && (ov - 2.0).abs() < 0.3,
+        "{ou} {ov}"
+    );
+    assert!(errs[1].0 < 5e-5 && errs[1].1 < 3e-4, "{:?}", errs[1]);
+}
+
+#[test]
+fn rest_has_the_shape_of_the_moving_columns() {
+    // moving_green.md §2.4: a moving rail has one state per column (3 vertical columns on 2
+    // poles, 3 lateral columns in 2 pairs here), not one per bay-mean pole (none in this
+    // hand-made fit). `rest()` is the zero state of that shape, and it is the periodic state
+    // (2.8) under a zero static load at any position (an independent construction: the
+    // closed form's state is zero under a zero load).
+    let mut cols = closed_form_columns();
+    cols.extend(
+        mixed_eps_columns()
+            .into_iter()
+            .filter(|c| !c.vertical)
+            .take(1),
+    );
+    let fit = closed_form_fit(&cols);
+    let st = RailStepper::new(&fit, 1e-4);
+    let zero = st.rest();
+    assert_eq!(zero.vertical.len(), 3);
+    assert_eq!(zero.lateral.len(), 2);
+    assert!(zero.vertical.iter().all(|z| z.norm() == 0.0));
+    assert!(zero.lateral.iter().flatten().all(|z| z.norm() == 0.0));
+    for x in [0.0, 0.17, 0.95] {
+        assert_eq!(st.rest_at(x), zero, "x = {x}");
+    }
+    let mut loaded = st.clone();
+    loaded.set_static_load([3000.0, 50_000.0, 200.0], 27.8);
+    let r = loaded.rest_at(0.17);
+    assert_eq!(r.vertical.len(), zero.vertical.len());
+    assert_eq!(r.lateral.len(), zero.lateral.len());
+    // The unused second slot of the last lateral pair stays zero.
+    assert_eq!(r.lateral[1][1].norm(), 0.0);
+}
+
+#[cfg(debug_assertions)]
+#[test]
+#[should_panic(expected = "state of another realisation")]
+fn a_state_of_another_shape_is_refused() {
+    // moving_green.md §2.4: the step zips the columns with the state; a state of another
+    // shape (here the fixed realisation's, one per pole of a continuous-like fit) would be
+    // truncated silently — debug builds refuse it.
+    let fit = closed_form_fit(&closed_form_columns());
+    let st = RailStepper::new(&fit, 1e-4);
+    let wrong = RailState {
+        vertical: vec![C::new(0.0, 0.0); 2],
+        lateral: vec![[C::new(0.0, 0.0); 2]; 1],
+    };
+    let _ = st.free_at(&wrong, [0.0; 3], 0.0, 1e-3);
+}
+
 /// The bay mean over 32 positions of the core's causal Floquet receptance at `freq_hz`, as
 /// the 3 × 3 matrix of [`RailFit::receptance`] ((T, N, M) → (w2, w3, φ)).
 fn floquet_bay_mean(model: &Model, freq_hz: f64) -> [[C; 3]; 3] {

@@ -300,6 +300,24 @@ impl Column {
         a
     }
 
+    /// ε (eq. 2.6) of the input map b: the series' for `Symmetric` and `Input`; 0 for
+    /// `Output`, whose b is the constant unit map (periodic whatever the series), eq. (2.8).
+    fn input_eps(&self) -> i64 {
+        match self.role {
+            Role::Output(_) => 0,
+            _ => i64::from(self.antiperiodic),
+        }
+    }
+
+    /// ε (eq. 2.6) of the output map c: the series' for `Symmetric` and `Output`; 0 for
+    /// `Input`, whose c is the constant unit map, eq. (2.8).
+    fn output_eps(&self) -> i64 {
+        match self.role {
+            Role::Input(_) => 0,
+            _ => i64::from(self.antiperiodic),
+        }
+    }
+
     /// Fourier coefficients of the input map, m = −h ..= h (eq. 2.8).
     fn input_coefficients(&self) -> Vec<[C; 2]> {
         match self.role {

@@ -83,7 +83,26 @@ const LROW: [usize; 2] = [0, 2];
 impl MovingStepper {
     /// Realisation of `fit` for step `h_s` (s); static load zero until
     /// [`MovingStepper::set_static_load`].
+    ///
+    /// `fit` must hold one group of columns per pole and every column's series with
+    /// `positions + 1` coefficients (m = −N_x/2 ..= N_x/2, eq. 2.6), as
+    /// [`crate::moving::fit_discrete`] makes it (checked in debug builds: a hand-made fit that
+    /// breaks it would otherwise lose columns silently).
     pub fn new(fit: &MovingFit, h_s: f64) -> Self {
+        debug_assert_eq!(
+            fit.vertical_poles.len(),
+            fit.vertical.len(),
+            "vertical groups"
+        );
+        debug_assert_eq!(fit.lateral_poles.len(), fit.lateral.len(), "lateral groups");
+        debug_assert!(
+            fit.vertical
+                .iter()
+                .chain(fit.lateral.iter())
+                .flatten()
+                .all(|c| c.coefficients.len() == 2 * fit.harmonics() + 1),
+            "series of positions + 1 coefficients"
+        );
         let expand = |poles: &[C], cols: &[Vec<Column>]| -> Vec<MPole> {
             mpoles(poles, h_s)
                 .into_iter()
@@ -99,6 +118,27 @@ impl MovingStepper {
             u_ref: [0.0; 3],
             speed_m_s: 0.0,
         }
+    }
+
+    /// The zero state of the columns: one complex state per vertical column, the lateral
+    /// columns in pairs (an odd last column alone in its pair, the second slot unused). The
+    /// shape every state of this stepper has (moving_green.md §2.4).
+    pub fn zero_state(&self) -> RailState {
+        RailState {
+            vertical: vec![C::new(0.0, 0.0); self.vcols.len()],
+            lateral: vec![[C::new(0.0, 0.0); 2]; self.lcols.len().div_ceil(2)],
+        }
+    }
+
+    /// Whether `st` has the shape of [`MovingStepper::zero_state`] (the zips over it would
+    /// otherwise truncate silently).
+    fn fits_state(&self, st: &RailState) -> bool {
+        st.vertical.len() == self.vcols.len() && st.lateral.len() == self.lcols.len().div_ceil(2)
+    }
+
+    /// Whether `maps` hold one map per column of this stepper.
+    fn fits_maps(&self, maps: &PositionMaps) -> bool {
+        maps.vertical.len() == self.vcols.len() && maps.lateral.len() == self.lcols.len()
     }
 
     /// All columns with their pole and whether vertical.
@@ -124,16 +164,23 @@ impl MovingStepper {
         let h = self.fit.harmonics() as i64;
         let mut u = [0.0; 3];
         for (p, col, vert) in self.columns() {
-            let eps = if col.antiperiodic { 1 } else { 0 };
+            // ε of each map (eq. 2.6): a unit map is periodic whatever the series (§2.5).
+            // The time mean keeps the pairs k_m′(c) + k_m(b) = 0, m′ = −m − (ε_b + ε_c)/2;
+            // a column whose two maps differ in ε has none (its output has period 2L, mean 0).
+            let (eb, ec) = (col.input_eps(), col.output_eps());
+            if (eb + ec) % 2 != 0 {
+                continue;
+            }
+            let shift = (eb + ec) / 2;
             let bh = col.input_coefficients();
             let ch = col.output_coefficients();
             let mut acc = [C::new(0.0, 0.0); 2];
             for m in -h..=h {
-                let mp = -m - eps;
+                let mp = -m - shift;
                 if mp < -h || mp > h {
                     continue;
                 }
-                let om = 2.0 * PI * (m as f64 + 0.5 * eps as f64) * speed_m_s / l;
+                let om = 2.0 * PI * (m as f64 + 0.5 * eb as f64) * speed_m_s / l;
                 let drive = self.drive(bh[(m + h) as usize], vert) / (C::new(0.0, om) - p.p);
                 let c = ch[(mp + h) as usize];
                 acc[0] += c[0] * drive;
@@ -160,15 +207,9 @@ impl MovingStepper {
     }
 
     /// The periodic steady state of the rail under F0 moving at V, at position `x_m` (m)
-    /// (eq. 2.8).
+    /// (eq. 2.8: eq. 2.10 with the n = 0 term F0 alone).
     pub fn rest_at(&self, x_m: f64) -> RailState {
-        self.rest_under(x_m, self.f0)
-    }
-
-    /// The periodic steady state of the rail under the constant load `load` (N, N, N m) moving
-    /// at V, at position `x_m` (m): eq. (2.8) with F0 → `load`.
-    pub fn rest_under(&self, x_m: f64, load: [f64; 3]) -> RailState {
-        self.rest_periodic(x_m, &[(0, load.map(|x| C::new(x, 0.0)))])
+        self.rest_periodic(x_m, &[(0, self.f0.map(|x| C::new(x, 0.0)))])
     }
 
     /// The steady state, at position `x_m` (m) and t = 0, of the rail under the load
@@ -183,7 +224,8 @@ impl MovingStepper {
         let states: Vec<C> = self
             .columns()
             .map(|(p, col, vert)| {
-                let eps = if col.antiperiodic { 1.0 } else { 0.0 };
+                // k_m of the input map b (eq. 2.10): ε_b, 0 for a unit map (§2.5).
+                let eps = col.input_eps() as f64;
                 let bh = col.input_coefficients();
                 let mut z = C::new(0.0, 0.0);
                 for m in -h..=h {
@@ -200,10 +242,15 @@ impl MovingStepper {
             })
             .collect();
         let nv = self.vcols.len();
-        RailState {
+        let st = RailState {
             vertical: states[..nv].to_vec(),
-            lateral: states[nv..].chunks(2).map(|c| [c[0], c[1]]).collect(),
-        }
+            lateral: states[nv..]
+                .chunks(2)
+                .map(|c| [c[0], c.get(1).copied().unwrap_or_default()])
+                .collect(),
+        };
+        debug_assert!(self.fits_state(&st));
+        st
     }
 
     /// The maps at a rail position `x_m` (m), per column.
@@ -231,6 +278,8 @@ impl MovingStepper {
 
     /// Free response at t_{n+1} (f_{n+1} = 0) and the step's G, G_v (eq. 2.7).
     pub fn free(&self, st: &RailState, f_n: [f64; 3], maps: &StepMaps) -> StepFree {
+        debug_assert!(self.fits_state(st), "state of another realisation");
+        debug_assert!(self.fits_maps(&maps.start) && self.fits_maps(&maps.end));
         let ft = [0, 1, 2].map(|i| self.f0[i] + f_n[i]);
         let mut u = [0.0; 3];
         let mut v = [0.0; 3];
@@ -281,6 +330,7 @@ impl MovingStepper {
     /// m/m, rad/m): the convective part of du/dt = u̇ + V ∂u/∂x, whose power −V F·∂u/∂x the
     /// prescribed wheel motion supplies (moving_green.md §2.5; the energy balance).
     pub fn slope(&self, st: &RailState, x_m: f64) -> [f64; 3] {
+        debug_assert!(self.fits_state(st), "state of another realisation");
         let l = self.fit.spacing_m;
         let ph = phases(x_m, l, self.fit.harmonics());
         let mut d = [0.0; 3];
@@ -309,6 +359,7 @@ impl MovingStepper {
     /// Output of a state at `x_m` (m) under the load F0 + `f`: (u − u_ref, u̇ material)
     /// (eq. 2.7).
     pub fn output(&self, st: &RailState, f: [f64; 3], x_m: f64) -> ([f64; 3], [f64; 3]) {
+        debug_assert!(self.fits_state(st), "state of another realisation");
         let maps = self.maps_at(x_m);
         let ft = [0, 1, 2].map(|i| self.f0[i] + f[i]);
         let mut u = [0.0; 3];
@@ -338,6 +389,8 @@ impl MovingStepper {
 
     /// Advance the state with f_n, f_{n+1} (eq. 2.7).
     pub fn commit(&self, st: &mut RailState, f_n: [f64; 3], f_n1: [f64; 3], maps: &StepMaps) {
+        debug_assert!(self.fits_state(st), "state of another realisation");
+        debug_assert!(self.fits_maps(&maps.start) && self.fits_maps(&maps.end));
         let a = [0, 1, 2].map(|i| self.f0[i] + f_n[i]);
         let b = [0, 1, 2].map(|i| self.f0[i] + f_n1[i]);
         for (((sp, z), m0), m1) in self
