@@ -941,7 +941,7 @@ fn rest_has_the_shape_of_the_moving_columns() {
     assert_eq!(r.vertical.len(), zero.vertical.len());
     assert_eq!(r.lateral.len(), zero.lateral.len());
     // The unused second slot of the last lateral pair stays zero.
-    assert_eq!(r.lateral[1][1].norm(), 0.0);
+    assert_eq!(r.lateral[1][1], C::new(0.0, 0.0));
 }
 
 #[cfg(debug_assertions)]
