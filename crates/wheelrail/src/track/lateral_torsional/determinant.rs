@@ -401,3 +401,134 @@ pub(super) fn poly_det_general(m: &[[[C; 3]; 4]; 4]) -> [C; 9] {
     pmul4_acc(&mut det, &s5, &c0, 1.0);
     det
 }
+
+// ---- det Z(λ, ω) with coefficients as polynomials in x = −ω² --------------------------
+
+/// det Z(λ, ω) = Σ_a c_a(x) λᵃ with each coefficient a polynomial in x = −ω²,
+/// c_a(x) = Σ_b d_ab xᵇ, precomputed once from Z = P(λ) + x M(λ) (P the frequency-independent
+/// quadratics, M(λ) = mass + λ·diag(rotary inertia)) by the Leibniz expansion
+/// (`docs/model/discrete_support.md` §9.1 step 1). Used for the free rail, whose Z0 = c_w K_w0
+/// has rank 2 (rigid sway and roll): there the coefficients d_00, d_01 (det and adjugate of
+/// K_w0) and d_10 (tr(adj K_w0 · Z2)) are exact zeros, which the frequency-by-frequency
+/// expansion of [`poly_det`] obtains only as the rounding noise of a cancellation growing like
+/// 1/ω⁴ (at 22 Hz: 7 digits, the smallest root then 8.6e-10 relative off). A coefficient
+/// whose computed value is below [`OmegaDet::STRUCTURAL_ZERO`] times the sum of the moduli
+/// of its terms is that structural zero and is set to 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct OmegaDet {
+    /// d_ab, a = 0…6 (powers of λ), b = 0…4 (powers of x = −ω²).
+    pub(super) d: [[C; 5]; 7],
+}
+
+impl OmegaDet {
+    /// Relative size (–) below which a coefficient is rounding noise of an exact zero.
+    pub(super) const STRUCTURAL_ZERO: f64 = 1e-12;
+
+    /// From the frequency-independent entries `p` (quadratics in λ, ascending: Z at ω = 0)
+    /// and the mass and rotary inertia.
+    pub(super) fn new(p: &[[[C; 3]; 4]; 4], mass: &[[f64; 4]; 4], rotary: &[f64; 4]) -> Self {
+        // Bivariate products, [λ power][x power], with the moduli of their terms.
+        type B = [[C; 5]; 9];
+        type A = [[f64; 5]; 9];
+        let mut d: B = [[ZERO; 5]; 9];
+        let mut mag: A = [[0.0; 5]; 9];
+        let perms = permutations4();
+        for (perm, sign) in perms {
+            let mut prod: B = [[ZERO; 5]; 9];
+            let mut pm: A = [[0.0; 5]; 9];
+            prod[0][0] = C::new(sign, 0.0);
+            pm[0][0] = 1.0;
+            for (i, &j) in perm.iter().enumerate() {
+                // Entry (i, j): p(λ) + x (mass + λ rot δ_ij).
+                let mut e = [[ZERO; 2]; 3];
+                for a in 0..3 {
+                    e[a][0] = p[i][j][a];
+                }
+                e[0][1] = C::new(mass[i][j], 0.0);
+                if i == j {
+                    e[1][1] = C::new(rotary[i], 0.0);
+                }
+                let mut next: B = [[ZERO; 5]; 9];
+                let mut nm: A = [[0.0; 5]; 9];
+                for a in 0..9 {
+                    for b in 0..5 {
+                        if pm[a][b] == 0.0 {
+                            continue;
+                        }
+                        for (ea, row) in e.iter().enumerate() {
+                            for (eb, &c) in row.iter().enumerate() {
+                                if c == ZERO || a + ea > 8 || b + eb > 4 {
+                                    continue;
+                                }
+                                next[a + ea][b + eb] += prod[a][b] * c;
+                                nm[a + ea][b + eb] += pm[a][b] * c.norm();
+                            }
+                        }
+                    }
+                }
+                prod = next;
+                pm = nm;
+            }
+            for a in 0..9 {
+                for b in 0..5 {
+                    d[a][b] += prod[a][b];
+                    mag[a][b] += pm[a][b];
+                }
+            }
+        }
+        let mut out = [[ZERO; 5]; 7];
+        for a in 0..7 {
+            for b in 0..5 {
+                out[a][b] = if d[a][b].norm() <= Self::STRUCTURAL_ZERO * mag[a][b] {
+                    ZERO
+                } else {
+                    d[a][b]
+                };
+            }
+        }
+        OmegaDet { d: out }
+    }
+
+    /// The coefficients of det Z(λ) (ascending, the layout of [`poly_det`]: degree-7 and -8
+    /// entries exactly zero) at angular frequency ω (rad/s).
+    pub(super) fn at(&self, omega: f64) -> [C; 9] {
+        let x = -(omega * omega);
+        let mut c = [ZERO; 9];
+        for (ca, row) in c.iter_mut().zip(&self.d) {
+            let mut s = row[4];
+            for b in (0..4).rev() {
+                s = s * x + row[b];
+            }
+            *ca = s;
+        }
+        c
+    }
+}
+
+/// The 24 permutations of 0…3 with their signs.
+fn permutations4() -> Vec<([usize; 4], f64)> {
+    let mut out = Vec::with_capacity(24);
+    for a in 0..4 {
+        for b in 0..4 {
+            for c in 0..4 {
+                for d in 0..4 {
+                    let p = [a, b, c, d];
+                    let distinct = (0..4).all(|i| (0..i).all(|j| p[i] != p[j]));
+                    if !distinct {
+                        continue;
+                    }
+                    let mut inv = 0;
+                    for i in 0..4 {
+                        for j in 0..i {
+                            if p[j] > p[i] {
+                                inv += 1;
+                            }
+                        }
+                    }
+                    out.push((p, if inv % 2 == 0 { 1.0 } else { -1.0 }));
+                }
+            }
+        }
+    }
+    out
+}

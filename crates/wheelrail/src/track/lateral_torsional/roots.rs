@@ -253,12 +253,7 @@ pub(super) fn visit_waves(
     freq_hz: f64,
     mut visit: impl FnMut(usize, C, Adjugate<'_>, C),
 ) -> Result<f64> {
-    // Z, adj Z, det Z and tr(adj·dZ/dλ) at the six roots at once, and the first Newton
-    // step, wavenumber and residue factor of each as if it is not polished.
-    let (z6, dz6) = eval_z_lanes(zp, Lanes::from_slice(lam));
-    let (d6, adj6) = det_adjugate_gen(&z6);
-    let dd6 = trace_product_gen(&adj6, &dz6, Lanes::splat(ZERO));
-    let (step6, k6, f6) = lane_tail(lam, &d6, &dd6);
+    let (d6, adj6, dd6, step6, k6, f6) = lane_waves(zp, lam);
     let mut max_step: f64 = 0.0;
     for (n, &l0) in lam.iter().enumerate() {
         let mut l = l0;
@@ -327,6 +322,62 @@ pub(super) fn visit_waves(
         visit(n, k, adj, f);
     }
     Ok(max_step)
+}
+
+/// Z, adj Z, det Z and tr(adj·dZ/dλ) at the six roots at once, and the first matrix Newton
+/// step, wavenumber and residue factor of each at the root as given (unpolished):
+/// (det Z, adj Z, d det Z/dλ, step, k, −i/(2k·d det Z/dλ)), lane n for root n
+/// (`docs/model/track.md` §3.4 steps 3–4).
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+pub(super) fn lane_waves(
+    zp: &[[[C; 3]; 4]; 4],
+    lam: &[C; 6],
+) -> (Lanes, LMat4, Lanes, [C; 6], [C; 6], [C; 6]) {
+    let (z6, dz6) = eval_z_lanes(zp, Lanes::from_slice(lam));
+    let (d6, adj6) = det_adjugate_gen(&z6);
+    let dd6 = trace_product_gen(&adj6, &dz6, Lanes::splat(ZERO));
+    let (step6, k6, f6) = lane_tail(lam, &d6, &dd6);
+    (d6, adj6, dd6, step6, k6, f6)
+}
+
+/// The residues of the six roots as given, never polished on the matrix (the discretely
+/// supported track's free rail, `docs/model/discrete_support.md` §9.1 step 1):
+/// `visit(n, k_n, adj Z(λ_n), −i/(2k_n d det Z/dλ(λ_n)))`, everything evaluated at the
+/// given λ_n by the lanes of [`visit_waves`]. Without [`visit_waves`]' threshold on the
+/// matrix Newton step (a sample of the rounding noise of det Z where the polish matters)
+/// the residues are a smooth function of the roots: a rounding-level change of a root
+/// moves them by a rounding-level amount times their condition. The roots must then be
+/// accurate themselves (the polynomial of [`OmegaDet`], §9.1 step 1).
+///
+/// Errors: [`Error::Singular`] if d det Z/dλ vanishes at a root (matrix and polynomial).
+pub(super) fn visit_waves_unpolished(
+    zp: &[[[C; 3]; 4]; 4],
+    det: &[C; 9],
+    lam: &[C; 6],
+    freq_hz: f64,
+    mut visit: impl FnMut(usize, C, Adjugate<'_>, C),
+) -> Result<()> {
+    let (_, adj6, dd6, _, k6, f6) = lane_waves(zp, lam);
+    for (n, &l) in lam.iter().enumerate() {
+        let dd = dd6.lane(n);
+        if dd != ZERO && dd.is_finite() {
+            visit(n, k6[n], Adjugate::Lane(&adj6, n), f6[n]);
+            continue;
+        }
+        // Fall back on the polynomial derivative (as `visit_waves`).
+        let dd = eval_with_derivative(&det[..7], l).1;
+        if dd == ZERO || !dd.is_finite() {
+            return Err(Error::Singular {
+                what: "HWF dispersion (multiple root)",
+                freq_hz,
+            });
+        }
+        let k = decaying_root(l);
+        let f = C::new(0.0, -1.0) / (2.0 * k * dd);
+        visit(n, k, Adjugate::Lane(&adj6, n), f);
+    }
+    Ok(())
 }
 
 /// For each root n: the matrix Newton step d/dd, the wavenumber k = decaying_root(λ) and

@@ -135,3 +135,77 @@ fn batched_roots_and_fast_determinant_are_bit_for_bit() {
         }
     }
 }
+
+/// The ω-form of det Z (`docs/model/discrete_support.md` §9.1 step 1): equal to the
+/// frequency-by-frequency expansion where that has no cancellation (500–3000 Hz; at 5 Hz the
+/// supported track's c_0 already differs by 1.8e-11), the free rail's structural zeros exact, and
+/// nothing zeroed on the supported track.
+#[test]
+fn omega_form_of_the_determinant_equals_the_expansion() {
+    let m = crate::params::Model::reference();
+    let supported = LateralTrack::new(&m.rail, &m.material, &m.support).unwrap();
+    let s = supported.section;
+    let free = LateralTrack::free_rail(s, supported.web_factor).unwrap();
+    let wd = free.det_w.expect("free rail has the ω-form");
+    assert_eq!(wd.d[0][0], ZERO);
+    assert_eq!(wd.d[0][1], ZERO);
+    assert_eq!(wd.d[1][0], ZERO);
+    let sup = OmegaDet::new(&supported.z_poly(0.0), &s.mass, &s.rotary_inertia);
+    assert!(sup.d[0][0] != ZERO && sup.d[0][1] != ZERO && sup.d[1][0] != ZERO);
+    for (t, w) in [(&supported, &sup), (&free, &wd)] {
+        for f in [500.0, 800.0, 1650.0, 3000.0] {
+            let omega = 2.0 * PI * f;
+            let a = t.det_poly(&t.z_poly(omega));
+            let b = w.at(omega);
+            let scale = a.iter().map(|c| c.norm()).fold(0.0, f64::max);
+            for i in 0..9 {
+                // Each coefficient against its own size (and the polynomial's, for one
+                // that is itself a cancellation).
+                let tol = 1e-12 * a[i].norm() + 1e-15 * scale;
+                assert!(
+                    (a[i] - b[i]).norm() <= tol,
+                    "{f} Hz c{i}: {} vs {}",
+                    a[i],
+                    b[i]
+                );
+            }
+        }
+    }
+}
+
+/// The free rail's smallest dispersion root at low frequency (the roll wave, λ ∝ ω²) is a
+/// smooth function of the frequency: its fourth difference on a 0.1 % grid at 5 Hz is at the
+/// truncation level (≈ 1e-12 relative). From the frequency-by-frequency expansion, whose
+/// λ⁰ coefficient det Z0 is a cancellation of ≈ 10 digits there, the root carries noise of
+/// ≈ 1e-7 relative and this fails (`docs/model/discrete_support.md` §9.1 step 1).
+#[test]
+fn free_rail_low_frequency_root_is_smooth() {
+    let m = crate::params::Model::reference();
+    let supported = LateralTrack::new(&m.rail, &m.material, &m.support).unwrap();
+    let free = LateralTrack::free_rail(supported.section, supported.web_factor).unwrap();
+    let mut expansion = free;
+    expansion.det_w = None;
+    let d4 = |t: &LateralTrack| {
+        let lam: Vec<C> = (0..5)
+            .map(|n| {
+                let f = 5.0 * (1.0 + 1e-3 * n as f64);
+                let mut roots = [ZERO; 6];
+                let (w, _) = t.waves_from(f, &mut roots, false).unwrap();
+                let k = w
+                    .wavenumbers_per_m
+                    .iter()
+                    .copied()
+                    .min_by(|a, b| a.norm().total_cmp(&b.norm()))
+                    .unwrap();
+                k * k
+            })
+            .collect();
+        let d = lam[0] - 4.0 * lam[1] + 6.0 * lam[2] - 4.0 * lam[3] + lam[4];
+        d.norm() / lam[2].norm()
+    };
+    let (new, old) = (d4(&free), d4(&expansion));
+    eprintln!("fourth difference: ω-form {new:e}, per-frequency expansion {old:e}");
+    assert!(new < 1e-10, "fourth difference {new:e}");
+    // The truth the test rests on: the per-frequency expansion is noisy here.
+    assert!(old > 1e-10, "expansion {old:e}");
+}

@@ -90,6 +90,9 @@ pub struct LateralTrack {
     /// Frequency-independent products of det Z(λ) (`None` for a section outside the HWF
     /// pattern, which then takes the general expansion).
     pub(super) det_k: Option<DetConstants>,
+    /// det Z(λ, ω) with ω-polynomial coefficients, for the free rail only
+    /// (`docs/model/discrete_support.md` §9.1 step 1; `None` on a supported track).
+    pub(super) det_w: Option<OmegaDet>,
 }
 
 impl LateralTrack {
@@ -128,6 +131,7 @@ impl LateralTrack {
             z2k,
             z0k,
             det_k: None,
+            det_w: None,
         };
         track.det_k = DetConstants::new(&track.z_poly(0.0), &section.rotary_inertia);
         Ok(track)
@@ -169,8 +173,14 @@ impl LateralTrack {
             z2k,
             z0k,
             det_k: None,
+            det_w: None,
         };
         track.det_k = DetConstants::new(&track.z_poly(0.0), &section.rotary_inertia);
+        track.det_w = Some(OmegaDet::new(
+            &track.z_poly(0.0),
+            &section.mass,
+            &section.rotary_inertia,
+        ));
         Ok(track)
     }
 
@@ -252,8 +262,13 @@ impl LateralTrack {
     /// iteration fails within [`RootTracker::MAX_WARM_SWEEPS`] sweeps or gives two roots
     /// within [`RootTracker::MIN_SEPARATION`]. On return `roots` holds the roots used (the
     /// next start), and the flag says whether they were iterated from the start (same order)
-    /// or cold-started. The waves equal those of [`Self::waves`] to the rounding level of
-    /// the roots, possibly in another order.
+    /// or cold-started. Unlike [`Self::waves`], the residues are evaluated at the roots as
+    /// found, never polished on the matrix determinant (a smooth function of the roots), and
+    /// for the free rail ([`Self::free_rail`]) the roots come from the ω-form of det Z with
+    /// its structural zeros exact (`docs/model/discrete_support.md` §9.1 step 1); elsewhere
+    /// the waves equal those of [`Self::waves`] to the rounding level of the roots (up to
+    /// ≈ 1e-9 relative where [`Self::waves`] polishes a root on rounding noise), possibly
+    /// in another order.
     ///
     /// Errors: as [`Self::waves`].
     pub fn waves_from(
@@ -297,7 +312,11 @@ impl LateralTrack {
     ) -> Result<bool> {
         let omega = angular_frequency(freq_hz)?;
         let zp = self.z_poly(omega);
-        let det = self.det_poly(&zp);
+        // The free rail's structural zeros exactly (§9.1 step 1 of discrete_support.md).
+        let det = match &self.det_w {
+            Some(w) => w.at(omega),
+            None => self.det_poly(&zp),
+        };
         let mut ok = false;
         if warm && roots.iter().all(|z| z.is_finite()) {
             let opts = AberthOptions {
@@ -315,7 +334,7 @@ impl LateralTrack {
         if !ok {
             aberth_roots(&det[..7], roots, AberthOptions::default())?;
         }
-        visit_waves(&zp, &det, roots, freq_hz, |n, k, adj, f| {
+        visit_waves_unpolished(&zp, &det, roots, freq_hz, |n, k, adj, f| {
             visit(n, k, Residue { adj, factor: f })
         })?;
         Ok(ok)
