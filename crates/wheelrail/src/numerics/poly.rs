@@ -147,6 +147,97 @@ pub fn aberth_roots(
     aberth_iterate(c, roots, opts)
 }
 
+/// 1/z with one real division (z finite, |z|² representable).
+#[inline(always)]
+pub fn recip(z: Complex64) -> Complex64 {
+    let n = 1.0 / (z.re * z.re + z.im * z.im);
+    Complex64::new(z.re * n, -z.im * n)
+}
+
+/// Largest estimated relative error |e₁|/|z₁| of a root accepted after one evaluation by
+/// [`one_step_roots`] (`docs/model/discrete_support.md` §9.1 step 2, (9.3)): below the rounding
+/// of the roots that the two-evaluation stop leaves.
+pub const ONE_STEP_ERROR: f64 = 1e-15;
+/// Largest |a_m|/|z_p − z_m| (every other root's correction against its distance) for the
+/// estimate (9.3) of root p to be used: the starts must be well separated on the scale of
+/// their errors (two starts on one root, a missing root, fail it).
+pub const ONE_STEP_SEPARATION: f64 = 1e-3;
+
+/// The first evaluation's outcome for every root of P, from (f, f′, scale, σ) at the starts `z`
+/// with P/P′ = f/(f′ + f σ) — for the Floquet roots (det A, (det A)′, scale, Σ_j 1/(z − w_j)),
+/// for a polynomial (p, p′, ∞, 0) (`docs/model/discrete_support.md` §9.1 step 2, (9.3), and
+/// step 1 for the free rail's roots): for each root the next
+/// iterate and, if it is accepted, its relative residual. A root whose Newton step is already
+/// ≤ 1e-8 relative (with the residual test) stops as in [`newton_update`] (z − s); otherwise the
+/// Ehrlich–Aberth correction a_p = s_p/(1 − s_p S_p), S_p = Σ_{m≠p} 1/(z_p − z_m), is accepted
+/// when the estimate (9.3) of its error, |e₁| ≈ |a_p|² Σ_{m≠p} |a_m|/|z_p − z_m|², is below
+/// [`ONE_STEP_ERROR`] relative, every other start is separated from it by more than its own
+/// correction / [`ONE_STEP_SEPARATION`], and the estimated residual |det A|/scale · |e₁|/|a_p|
+/// passes `residual_limit` (the small-step stop too); a root not accepted goes on from the Newton iterate z − s.
+/// `None` for a step that is not finite.
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+pub fn one_step_roots<const NW: usize>(
+    z: &[Complex64; NW],
+    f: &[Complex64; NW],
+    df: &[Complex64; NW],
+    mag: &[f64; NW],
+    sr: &[Complex64; NW],
+    residual_limit: f64,
+) -> Option<[(Complex64, Option<f64>); NW]> {
+    let mut step = [Complex64::new(0.0, 0.0); NW];
+    let mut res = [0.0; NW];
+    for p in 0..NW {
+        step[p] = f[p] * recip(df[p] + f[p] * sr[p]);
+        if !step[p].is_finite() {
+            return None;
+        }
+        res[p] = abs1(f[p]) / mag[p];
+    }
+    // S_p and 1/|z_p − z_m|², each pair once (1/(z_m − z_p) = −1/(z_p − z_m)).
+    let mut sum = [Complex64::new(0.0, 0.0); NW];
+    let mut inv2 = [[0.0; NW]; NW];
+    for p in 0..NW {
+        for m in 0..p {
+            let d = z[p] - z[m];
+            let nd = 1.0 / (d.re * d.re + d.im * d.im);
+            let r = Complex64::new(d.re * nd, -d.im * nd);
+            sum[p] += r;
+            sum[m] -= r;
+            inv2[p][m] = nd;
+            inv2[m][p] = nd;
+        }
+    }
+    let a: [Complex64; NW] =
+        core::array::from_fn(|p| step[p] * recip(Complex64::new(1.0, 0.0) - step[p] * sum[p]));
+    let mut out = [(Complex64::new(0.0, 0.0), None); NW];
+    for p in 0..NW {
+        let small = abs1(step[p]) <= 1e-8 * abs1(z[p]);
+        if small && res[p] <= residual_limit {
+            out[p] = (z[p] - step[p], Some(res[p]));
+            continue;
+        }
+        out[p] = (z[p] - step[p], None);
+        let mut e = 0.0;
+        let mut separated = a[p].is_finite();
+        for m in 0..NW {
+            if m != p {
+                let am = abs1(a[m]);
+                separated &= am * am * inv2[p][m] <= ONE_STEP_SEPARATION * ONE_STEP_SEPARATION;
+                e += am * inv2[p][m];
+            }
+        }
+        let ap = abs1(a[p]);
+        let e1 = ap * ap * e;
+        let z1 = z[p] - a[p];
+        let r1 = res[p] * (e1 / ap);
+        if separated && e1 <= ONE_STEP_ERROR * abs1(z1) && r1 <= residual_limit {
+            out[p] = (z1, Some(r1));
+        }
+    }
+    Some(out)
+}
+
 /// All roots of the polynomial `c` (ascending, degree N = c.len() − 1), as
 /// [`aberth_roots`] finds them, but iterated from the caller's approximations in `roots`:
 /// a warm start, e.g. from the roots of a neighbouring member of a family of polynomials
