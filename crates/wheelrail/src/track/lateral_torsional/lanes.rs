@@ -151,16 +151,37 @@ pub(super) fn eval_z_lanes(p: &[[[C; 3]; 4]; 4], l: Lanes) -> (LMat4, LMat4) {
     let mut dz = [[zero; 4]; 4];
     for i in 0..4 {
         for j in 0..4 {
-            let q = &p[i][j];
-            let (q0, q1) = (Lanes::splat(q[0]), Lanes::splat(q[1]));
-            if q[2] == ZERO {
-                z[i][j] = q0 + l * q1;
-                dz[i][j] = q1;
-            } else {
-                let q2 = Lanes::splat(q[2]);
-                z[i][j] = q0 + l * (q1 + l * q2);
-                dz[i][j] = q1 + l.twice() * q2;
-            }
+            (z[i][j], dz[i][j]) = entry_lanes(&p[i][j], l);
+        }
+    }
+    (z, dz)
+}
+
+/// One entry of [`eval_z_lanes`]: (Z_ij, dZ_ij/dλ) at six λ.
+#[inline(always)]
+fn entry_lanes(q: &[C; 3], l: Lanes) -> (Lanes, Lanes) {
+    let (q0, q1) = (Lanes::splat(q[0]), Lanes::splat(q[1]));
+    if q[2] == ZERO {
+        (q0 + l * q1, q1)
+    } else {
+        let q2 = Lanes::splat(q[2]);
+        (q0 + l * (q1 + l * q2), q1 + l.twice() * q2)
+    }
+}
+
+/// [`eval_z_lanes`] for a symmetric Z (the HWF's, `docs/model/track.md` §3.2): the upper
+/// triangle evaluated, the lower one mirrored (the free rail of
+/// `docs/model/discrete_support.md` §9.1 step 1).
+#[inline(always)]
+pub(super) fn eval_z_lanes_sym(p: &[[[C; 3]; 4]; 4], l: Lanes) -> (LMat4, LMat4) {
+    let zero = Lanes::splat(ZERO);
+    let mut z = [[zero; 4]; 4];
+    let mut dz = [[zero; 4]; 4];
+    for i in 0..4 {
+        for j in i..4 {
+            (z[i][j], dz[i][j]) = entry_lanes(&p[i][j], l);
+            z[j][i] = z[i][j];
+            dz[j][i] = dz[i][j];
         }
     }
     (z, dz)

@@ -358,7 +358,20 @@ pub(super) fn visit_waves_unpolished(
     freq_hz: f64,
     mut visit: impl FnMut(usize, C, Adjugate<'_>, C),
 ) -> Result<()> {
-    let (_, adj6, dd6, _, k6, f6) = lane_waves(zp, lam);
+    // Z is symmetric (`docs/model/track.md` §3.2): its upper triangle, the ten cofactors of
+    // the symmetric adjugate, and tr(adj·dZ/dλ) = Σ_i adj_ii dZ_ii + 2 Σ_{i<j} adj_ij dZ_ij.
+    let (z6, dz6) = eval_z_lanes_sym(zp, Lanes::from_slice(lam));
+    let adj6 = sym_adjugate_gen(&z6);
+    let mut diag = Lanes::splat(ZERO);
+    let mut off = Lanes::splat(ZERO);
+    for i in 0..4 {
+        diag = diag + adj6[i][i] * dz6[i][i];
+        for j in i + 1..4 {
+            off = off + adj6[i][j] * dz6[i][j];
+        }
+    }
+    let dd6 = diag + off.twice();
+    let (_, k6, f6) = lane_tail(lam, &dd6, &dd6);
     for (n, &l) in lam.iter().enumerate() {
         let dd = dd6.lane(n);
         if dd != ZERO && dd.is_finite() {
