@@ -60,19 +60,21 @@ pub(crate) fn lateral_waves(
     let mut rho = [C::new(0.0, 0.0); 6];
     let mut obs = [[C::new(0.0, 0.0); 2]; 6];
     let mut sup = [[C::new(0.0, 0.0); 2]; 6];
-    // Only the diagonal and the chosen column of R_j are formed (the same values as the
-    // full matrix's entries).
+    // R_j = f_j adj_j (f_j the scalar residue factor), so R_j = ρ̂_j φ̂_j φ̂_jᵀ with
+    // φ̂_j = adj_j e_l and ρ̂_j = f_j/adj_j[l][l] — the same factors as from R_j's own column
+    // (R_j e_l = f_j φ̂_j, 1/R_j[l][l] = ρ̂_j/f_j²): only the diagonal and the chosen column
+    // of adj_j are read, none multiplied by f_j.
     let warmed = free.visit_waves_from(freq_hz, roots, warm, |j, kj, r| {
         k[j] = kj;
-        let diag: [C; 4] = core::array::from_fn(|d| r.get(d, d));
+        let diag: [C; 4] = core::array::from_fn(|d| r.adjugate(d, d));
         let mut l = 0;
         for d in 1..4 {
             if diag[d].norm_sqr() > diag[l].norm_sqr() {
                 l = d;
             }
         }
-        let phi: [C; 4] = core::array::from_fn(|i| if i == l { diag[l] } else { r.get(i, l) });
-        rho[j] = diag[l].inv();
+        let phi: [C; 4] = core::array::from_fn(|i| if i == l { diag[l] } else { r.adjugate(i, l) });
+        rho[j] = r.factor() / diag[l];
         obs[j] = [phi[0] + a * phi[1], phi[1]];
         sup[j] = [phi[2] - zf * phi[3], phi[3]];
     })?;

@@ -72,6 +72,18 @@ impl Residue<'_> {
     pub(crate) fn get(&self, i: usize, j: usize) -> C {
         self.adj.get(i, j) * self.factor
     }
+
+    /// Entry (i, j) of adj Z(k_n) (R_n = adj · [`Residue::factor`]).
+    #[inline(always)]
+    pub(crate) fn adjugate(&self, i: usize, j: usize) -> C {
+        self.adj.get(i, j)
+    }
+
+    /// The scalar factor −i/(d det Z/dk)(k_n) of R_n.
+    #[inline(always)]
+    pub(crate) fn factor(&self) -> C {
+        self.factor
+    }
 }
 
 /// The head–web–foot rail on its pad, with everything that does not depend on frequency
