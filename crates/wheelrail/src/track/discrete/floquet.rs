@@ -74,8 +74,13 @@ pub(crate) struct Bay<const NW: usize, const NO: usize, const NS: usize> {
     col_plus: [C; NW],
 }
 
-// 1/z with one real division (the moduli here are within 1e-150…1e150).
-use crate::numerics::poly::recip;
+/// 1/z with one real division (z finite, |z|² representable: the moduli here are within
+/// 1e-150…1e150).
+#[inline(always)]
+fn recip(z: C) -> C {
+    let n = 1.0 / (z.re * z.re + z.im * z.im);
+    C::new(z.re * n, -z.im * n)
+}
 
 /// A square root of z (the principal one), without the polar round trip.
 #[inline]

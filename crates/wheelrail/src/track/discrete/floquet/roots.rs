@@ -4,7 +4,7 @@
 
 use super::{recip, C, ONE, ZERO};
 use crate::error::{Error, Result};
-use crate::numerics::poly::{aberth_roots, abs1, one_step_roots, quadratic_roots, AberthOptions};
+use crate::numerics::poly::{aberth_roots, abs1, quadratic_roots, AberthOptions};
 
 /// Largest number of free waves handled (polynomial buffers).
 pub(super) const MAX_WAVES: usize = 7;
@@ -295,8 +295,25 @@ pub(super) fn newton_track_first_only<const NW: usize>(
     Some((accepted, needed))
 }
 
-/// The first evaluation's outcome for every Floquet root: [`one_step_roots`] with the
-/// residual limit [`NEWTON_RESIDUAL`] (`docs/model/discrete_support.md` §9.1 step 2, (9.3)).
+/// Largest estimated relative error |e₁|/|z₁| of a root accepted after one evaluation by
+/// [`first_step`] (`docs/model/discrete_support.md` §9.1 step 2, (9.3)): below the rounding
+/// of the roots that the two-evaluation stop leaves.
+const ONE_STEP_ERROR: f64 = 1e-15;
+/// Largest |a_m|/|z_p − z_m| (every other root's correction against its distance) for the
+/// estimate (9.3) of root p to be used: the starts must be well separated on the scale of
+/// their errors (two starts on one root, a missing root, fail it).
+const ONE_STEP_SEPARATION: f64 = 1e-3;
+
+/// The first evaluation's outcome for every root, from (det A, (det A)′, scale, Σ_j 1/(z − w_j))
+/// at the starts `z` (`docs/model/discrete_support.md` §9.1 step 2): for each root the next
+/// iterate and, if it is accepted, its relative residual. A root whose Newton step is already
+/// ≤ 1e-8 relative (with the residual test) stops as in [`newton_update`] (z − s); otherwise the
+/// Ehrlich–Aberth correction a_p = s_p/(1 − s_p S_p), S_p = Σ_{m≠p} 1/(z_p − z_m), is accepted
+/// when the estimate (9.3) of its error, |e₁| ≈ |a_p|² Σ_{m≠p} |a_m|/|z_p − z_m|², is below
+/// [`ONE_STEP_ERROR`] relative, every other start is separated from it by more than its own
+/// correction / [`ONE_STEP_SEPARATION`], and the estimated residual |det A|/scale · |e₁|/|a_p|
+/// passes [`NEWTON_RESIDUAL`]; a root not accepted goes on from the Newton iterate z − s.
+/// `None` for a step that is not finite.
 #[allow(clippy::type_complexity)]
 #[inline(always)]
 fn first_step<const NW: usize>(
@@ -306,7 +323,56 @@ fn first_step<const NW: usize>(
     mag: &[f64; NW],
     sr: &[C; NW],
 ) -> Option<[(C, Option<f64>); NW]> {
-    one_step_roots(z, f, df, mag, sr, NEWTON_RESIDUAL)
+    let mut step = [ZERO; NW];
+    let mut res = [0.0; NW];
+    for p in 0..NW {
+        step[p] = f[p] * recip(df[p] + f[p] * sr[p]);
+        if !step[p].is_finite() {
+            return None;
+        }
+        res[p] = abs1(f[p]) / mag[p];
+    }
+    // S_p and 1/|z_p − z_m|², each pair once (1/(z_m − z_p) = −1/(z_p − z_m)).
+    let mut sum = [ZERO; NW];
+    let mut inv2 = [[0.0; NW]; NW];
+    for p in 0..NW {
+        for m in 0..p {
+            let d = z[p] - z[m];
+            let nd = 1.0 / (d.re * d.re + d.im * d.im);
+            let r = C::new(d.re * nd, -d.im * nd);
+            sum[p] += r;
+            sum[m] -= r;
+            inv2[p][m] = nd;
+            inv2[m][p] = nd;
+        }
+    }
+    let a: [C; NW] = core::array::from_fn(|p| step[p] * recip(ONE - step[p] * sum[p]));
+    let mut out = [(ZERO, None); NW];
+    for p in 0..NW {
+        let small = abs1(step[p]) <= 1e-8 * abs1(z[p]);
+        if small && res[p] <= NEWTON_RESIDUAL {
+            out[p] = (z[p] - step[p], Some(res[p]));
+            continue;
+        }
+        out[p] = (z[p] - step[p], None);
+        let mut e = 0.0;
+        let mut separated = a[p].is_finite();
+        for m in 0..NW {
+            if m != p {
+                let am = abs1(a[m]);
+                separated &= am * am * inv2[p][m] <= ONE_STEP_SEPARATION * ONE_STEP_SEPARATION;
+                e += am * inv2[p][m];
+            }
+        }
+        let ap = abs1(a[p]);
+        let e1 = ap * ap * e;
+        let z1 = z[p] - a[p];
+        let r1 = res[p] * (e1 / ap);
+        if separated && e1 <= ONE_STEP_ERROR * abs1(z1) && r1 <= NEWTON_RESIDUAL {
+            out[p] = (z1, Some(r1));
+        }
+    }
+    Some(out)
 }
 
 /// Warm roots by Newton's method on P (P/P′ = det A/((det A)′ + det A Σ_j 1/(w − w_j))),
