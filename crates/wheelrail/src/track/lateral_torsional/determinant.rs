@@ -20,39 +20,6 @@ pub(super) fn det_adjugate_gen<T>(m: &[[T; 4]; 4]) -> (T, [[T; 4]; 4])
 where
     T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T> + Neg<Output = T>,
 {
-    let (s, c) = minors_gen(m);
-    let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
-    let adj = core::array::from_fn(|i| core::array::from_fn(|j| adj_entry_gen(m, &s, &c, i, j)));
-    (det, adj)
-}
-
-/// The adjugate of a symmetric Z (Z_ij = Z_ji), from its upper triangle: the ten cofactors
-/// (i ≤ j) of [`det_adjugate_gen`]'s expansion, mirrored (the adjugate of a symmetric matrix
-/// is symmetric; [`det_adjugate_gen`] forms both cofactors, which then differ by rounding).
-/// For the discretely supported track's free rail (`docs/model/discrete_support.md` §9.1
-/// step 1).
-#[inline(always)]
-pub(super) fn sym_adjugate_gen<T>(m: &[[T; 4]; 4]) -> [[T; 4]; 4]
-where
-    T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T> + Neg<Output = T>,
-{
-    let (s, c) = minors_gen(m);
-    let mut adj = [[m[0][0]; 4]; 4];
-    for i in 0..4 {
-        for j in i..4 {
-            adj[i][j] = adj_entry_gen(m, &s, &c, i, j);
-            adj[j][i] = adj[i][j];
-        }
-    }
-    adj
-}
-
-/// The 2×2 minors of rows (0, 1) (`s`) and of rows (2, 3) (`c`) of the Laplace expansion.
-#[inline(always)]
-fn minors_gen<T>(m: &[[T; 4]; 4]) -> ([T; 6], [T; 6])
-where
-    T: Copy + Sub<Output = T> + Mul<Output = T>,
-{
     let s0 = m[0][0] * m[1][1] - m[1][0] * m[0][1];
     let s1 = m[0][0] * m[1][2] - m[1][0] * m[0][2];
     let s2 = m[0][0] * m[1][3] - m[1][0] * m[0][3];
@@ -65,35 +32,53 @@ where
     let c2 = m[2][0] * m[3][3] - m[3][0] * m[2][3];
     let c1 = m[2][0] * m[3][2] - m[3][0] * m[2][2];
     let c0 = m[2][0] * m[3][1] - m[3][0] * m[2][1];
-    ([s0, s1, s2, s3, s4, s5], [c0, c1, c2, c3, c4, c5])
+    let det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+    let adj = [
+        [
+            m[1][1] * c5 - m[1][2] * c4 + m[1][3] * c3,
+            -m[0][1] * c5 + m[0][2] * c4 - m[0][3] * c3,
+            m[3][1] * s5 - m[3][2] * s4 + m[3][3] * s3,
+            -m[2][1] * s5 + m[2][2] * s4 - m[2][3] * s3,
+        ],
+        [
+            -m[1][0] * c5 + m[1][2] * c2 - m[1][3] * c1,
+            m[0][0] * c5 - m[0][2] * c2 + m[0][3] * c1,
+            -m[3][0] * s5 + m[3][2] * s2 - m[3][3] * s1,
+            m[2][0] * s5 - m[2][2] * s2 + m[2][3] * s1,
+        ],
+        [
+            m[1][0] * c4 - m[1][1] * c2 + m[1][3] * c0,
+            -m[0][0] * c4 + m[0][1] * c2 - m[0][3] * c0,
+            m[3][0] * s4 - m[3][1] * s2 + m[3][3] * s0,
+            -m[2][0] * s4 + m[2][1] * s2 - m[2][3] * s0,
+        ],
+        [
+            -m[1][0] * c3 + m[1][1] * c1 - m[1][2] * c0,
+            m[0][0] * c3 - m[0][1] * c1 + m[0][2] * c0,
+            -m[3][0] * s3 + m[3][1] * s1 - m[3][2] * s0,
+            m[2][0] * s3 - m[2][1] * s1 + m[2][2] * s0,
+        ],
+    ];
+    (det, adj)
 }
 
-/// Entry (i, j) of the adjugate from the minors of [`minors_gen`].
+/// The adjugate of a symmetric Z (Z_ij = Z_ji) from the upper triangle of
+/// [`det_adjugate_gen`]'s, mirrored (the adjugate of a symmetric matrix is symmetric;
+/// [`det_adjugate_gen`] forms both cofactors, which then differ by rounding). Inlined, the
+/// six lower cofactors and the determinant are not computed. For the discretely supported
+/// track's free rail (`docs/model/discrete_support.md` §9.1 step 1).
 #[inline(always)]
-fn adj_entry_gen<T>(m: &[[T; 4]; 4], s: &[T; 6], c: &[T; 6], i: usize, j: usize) -> T
+pub(super) fn sym_adjugate_gen<T>(m: &[[T; 4]; 4]) -> [[T; 4]; 4]
 where
     T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T> + Neg<Output = T>,
 {
-    let [s0, s1, s2, s3, s4, s5] = *s;
-    let [c0, c1, c2, c3, c4, c5] = *c;
-    match (i, j) {
-        (0, 0) => m[1][1] * c5 - m[1][2] * c4 + m[1][3] * c3,
-        (0, 1) => -m[0][1] * c5 + m[0][2] * c4 - m[0][3] * c3,
-        (0, 2) => m[3][1] * s5 - m[3][2] * s4 + m[3][3] * s3,
-        (0, 3) => -m[2][1] * s5 + m[2][2] * s4 - m[2][3] * s3,
-        (1, 0) => -m[1][0] * c5 + m[1][2] * c2 - m[1][3] * c1,
-        (1, 1) => m[0][0] * c5 - m[0][2] * c2 + m[0][3] * c1,
-        (1, 2) => -m[3][0] * s5 + m[3][2] * s2 - m[3][3] * s1,
-        (1, 3) => m[2][0] * s5 - m[2][2] * s2 + m[2][3] * s1,
-        (2, 0) => m[1][0] * c4 - m[1][1] * c2 + m[1][3] * c0,
-        (2, 1) => -m[0][0] * c4 + m[0][1] * c2 - m[0][3] * c0,
-        (2, 2) => m[3][0] * s4 - m[3][1] * s2 + m[3][3] * s0,
-        (2, 3) => -m[2][0] * s4 + m[2][1] * s2 - m[2][3] * s0,
-        (3, 0) => -m[1][0] * c3 + m[1][1] * c1 - m[1][2] * c0,
-        (3, 1) => m[0][0] * c3 - m[0][1] * c1 + m[0][2] * c0,
-        (3, 2) => -m[3][0] * s3 + m[3][1] * s1 - m[3][2] * s0,
-        _ => m[2][0] * s3 - m[2][1] * s1 + m[2][2] * s0,
-    }
+    let (_, a) = det_adjugate_gen(m);
+    [
+        [a[0][0], a[0][1], a[0][2], a[0][3]],
+        [a[0][1], a[1][1], a[1][2], a[1][3]],
+        [a[0][2], a[1][2], a[2][2], a[2][3]],
+        [a[0][3], a[1][3], a[2][3], a[3][3]],
+    ]
 }
 
 // ---- polynomial matrix determinant (entries of degree ≤ 2 in λ) -------------------------

@@ -170,7 +170,7 @@ fn entry_lanes(q: &[C; 3], l: Lanes) -> (Lanes, Lanes) {
 }
 
 /// [`eval_z_lanes`] for a symmetric Z (the HWF's, `docs/model/track.md` §3.2): the upper
-/// triangle evaluated, the lower one mirrored (the free rail of
+/// triangle, mirrored (inlined, the lower entries are not computed; the free rail of
 /// `docs/model/discrete_support.md` §9.1 step 1).
 #[inline(always)]
 pub(super) fn eval_z_lanes_sym(p: &[[[C; 3]; 4]; 4], l: Lanes) -> (LMat4, LMat4) {

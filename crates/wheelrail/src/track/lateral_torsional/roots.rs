@@ -253,7 +253,12 @@ pub(super) fn visit_waves(
     freq_hz: f64,
     mut visit: impl FnMut(usize, C, Adjugate<'_>, C),
 ) -> Result<f64> {
-    let (d6, adj6, dd6, step6, k6, f6) = lane_waves(zp, lam);
+    // Z, adj Z, det Z and tr(adj·dZ/dλ) at the six roots at once, and the first Newton
+    // step, wavenumber and residue factor of each as if it is not polished.
+    let (z6, dz6) = eval_z_lanes(zp, Lanes::from_slice(lam));
+    let (d6, adj6) = det_adjugate_gen(&z6);
+    let dd6 = trace_product_gen(&adj6, &dz6, Lanes::splat(ZERO));
+    let (step6, k6, f6) = lane_tail(lam, &d6, &dd6);
     let mut max_step: f64 = 0.0;
     for (n, &l0) in lam.iter().enumerate() {
         let mut l = l0;
@@ -322,23 +327,6 @@ pub(super) fn visit_waves(
         visit(n, k, adj, f);
     }
     Ok(max_step)
-}
-
-/// Z, adj Z, det Z and tr(adj·dZ/dλ) at the six roots at once, and the first matrix Newton
-/// step, wavenumber and residue factor of each at the root as given (unpolished):
-/// (det Z, adj Z, d det Z/dλ, step, k, −i/(2k·d det Z/dλ)), lane n for root n
-/// (`docs/model/track.md` §3.4 steps 3–4).
-#[inline(always)]
-#[allow(clippy::type_complexity)]
-pub(super) fn lane_waves(
-    zp: &[[[C; 3]; 4]; 4],
-    lam: &[C; 6],
-) -> (Lanes, LMat4, Lanes, [C; 6], [C; 6], [C; 6]) {
-    let (z6, dz6) = eval_z_lanes(zp, Lanes::from_slice(lam));
-    let (d6, adj6) = det_adjugate_gen(&z6);
-    let dd6 = trace_product_gen(&adj6, &dz6, Lanes::splat(ZERO));
-    let (step6, k6, f6) = lane_tail(lam, &d6, &dd6);
-    (d6, adj6, dd6, step6, k6, f6)
 }
 
 /// The residues of the six roots as given, never polished on the matrix (the discretely
