@@ -208,13 +208,27 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
         let mut out = [[ZERO; NO]; NO];
         for (load, o) in out.iter_mut().enumerate() {
             let e: [C; NW] = core::array::from_fn(|j| self.rho[j] * self.obs[j][load]);
-            let (ga, gb) = if x0_m <= 0.0 {
-                self.amplitudes_at_support(&e)
+            let amp: [C; NW] = if x0_m <= 0.0 {
+                // Above a support the propagators are 1 and q_j (7.3 at x = x₀ = 0):
+                // q(0) = e + E γ_b + diag(q) E γ_a, both products of E in one pass, the
+                // sums in the order of [`Bay::emit`] (the same values as the general
+                // expression, without its products by 1).
+                let (ga, gb) = self.amplitudes_at_support(&e);
+                let mut amp = [ZERO; NW];
+                for j in 0..NW {
+                    let (mut ra, mut rb) = (ZERO, ZERO);
+                    for n in 0..NW {
+                        ra += self.em[j][n] * ga[n];
+                        rb += self.em[j][n] * gb[n];
+                    }
+                    amp[j] = e[j] + rb + ra * self.q[j];
+                }
+                amp
             } else {
-                self.amplitudes(&e, &p0, &p1)
+                let (ga, gb) = self.amplitudes(&e, &p0, &p1);
+                let (ra, rb) = (self.emit(&ga), self.emit(&gb));
+                core::array::from_fn(|j| e[j] + rb[j] * p0[j] + ra[j] * p1[j])
             };
-            let (ra, rb) = (self.emit(&ga), self.emit(&gb));
-            let amp: [C; NW] = core::array::from_fn(|j| e[j] + rb[j] * p0[j] + ra[j] * p1[j]);
             *o = self.project(&amp);
         }
         out
