@@ -632,7 +632,7 @@ fn cold_roots<const NW: usize, const NS: usize>(
 }
 
 /// The checks of §9.2 on roots `w` with relative residuals `res`.
-fn check_roots<const NW: usize>(
+pub(super) fn check_roots<const NW: usize>(
     wj: &[C; NW],
     w: &[C; NW],
     res: &[f64; NW],
@@ -641,6 +641,22 @@ fn check_roots<const NW: usize>(
     // |w_p|₁ and |w_j|₁ once (the same values the tests below used to recompute).
     let aw = w.map(abs1);
     let awj = wj.map(abs1);
+    // All checks passed by the sufficient conditions |a − b|₁ > 1e-12 (|a|₁ + |b|₁) (which
+    // imply the tests below, whose scale is the larger of the two), without branches: the
+    // common case. Any doubt (a NaN included) falls to the exact tests, which decide.
+    let mut clear = true;
+    for p in 0..NW {
+        clear &= res[p] <= MAX_RESIDUAL;
+        for j in 0..NW {
+            clear &= abs1(w[p] - wj[j]) > COINCIDENCE * (awj[j] + aw[p]);
+        }
+        for r in 0..p {
+            clear &= abs1(w[p] - w[r]) > COINCIDENCE * (aw[p] + aw[r]);
+        }
+    }
+    if clear {
+        return Ok(());
+    }
     for p in 0..NW {
         if res[p].is_nan() || res[p] > MAX_RESIDUAL {
             return Err(Error::NoConvergence {

@@ -2,7 +2,8 @@
 //! direct one: C ∓ ΛE assembled entry by entry from (6.1) and factorised on its own.
 
 use super::roots::{
-    newton_track, newton_track_first_only, newton_track_plain, newton_track_scalar, Secular,
+    check_roots, newton_track, newton_track_first_only, newton_track_plain, newton_track_scalar,
+    Secular,
 };
 use super::*;
 use crate::track::discrete::DiscreteTrack;
@@ -212,4 +213,70 @@ fn one_step_roots_equal_the_newton_converged_ones() {
         );
         eprintln!("L {l}: worst {worst:e}, (9.3) accepted {one_step} of {needed} ({compared} frequencies)");
     }
+}
+
+/// Above a support the driving point has its own path (the propagators 1 and q_j written
+/// in, the two products of E in one pass): against the general response (7.3) at
+/// x = x₀ = 0 through [`Bay::amplitudes`] — 1e-12 relative (rounding only), reference deck,
+/// both rail models, 20 Hz–2.5 kHz.
+#[test]
+fn driving_point_above_a_support_equals_the_general_response() {
+    let track = DiscreteTrack::new(&Model::reference(), 0.6).unwrap();
+    for f in [20.0, 115.9, 400.0, 1000.0, 2500.0] {
+        let sol = track.solve(f).unwrap();
+        let v = sol.vertical.driving_point(0.0);
+        let lat = sol.lateral.driving_point(0.0);
+        assert!(
+            rel(&v[0], &sol.vertical.response(0.0, 0.0, 0)) <= 1e-12,
+            "{f} Hz vertical"
+        );
+        for load in 0..2 {
+            let r = sol.lateral.response(0.0, 0.0, load);
+            let d = rel(&lat[load], &r);
+            assert!(d <= 1e-12, "{f} Hz lateral load {load}: {d:e}");
+        }
+    }
+}
+
+/// The checks of §9.2 decide as their definition (coincidence when
+/// |a − b|₁ ≤ 1e-12 max(|a|₁, |b|₁), residual ≤ 1e-8), written here independently, on roots
+/// placed at 0.5, 0.99, 1.01, 1.5 and 3 times that distance from a pole and from another
+/// root (where the branch-free pre-test and the exact test disagree, and where they agree),
+/// and on residuals 0, 1e-8, 2e-8 and NaN.
+#[test]
+fn root_checks_decide_as_their_definition() {
+    let wj = [C::new(0.3, -0.2), C::new(-1.1, 0.4), C::new(2.0, 0.7)];
+    let base = [C::new(0.9, 0.1), C::new(-0.4, -0.6), C::new(1.3, 0.5)];
+    let exact = |w: &[C; 3], res: &[f64; 3]| {
+        let close = |a: C, b: C| abs1(a - b) <= 1e-12 * abs1(a).max(abs1(b));
+        (0..3).all(|p| {
+            !(res[p].is_nan() || res[p] > 1e-8)
+                && (0..3).all(|j| !close(w[p], wj[j]))
+                && (0..p).all(|r| !close(w[p], w[r]))
+        })
+    };
+    let mut cases = 0;
+    for factor in [0.5, 0.99, 1.01, 1.5, 3.0] {
+        for res0 in [0.0, 1e-8, 2e-8, f64::NAN] {
+            // Root 1 near pole 0 and root 2 near root 0, along a diagonal direction.
+            let dir = C::new(0.6, -0.8);
+            let mut w = base;
+            let s = 1e-12 * abs1(wj[0]) * factor / abs1(dir);
+            w[1] = wj[0] + dir * s;
+            let t = 1e-12 * abs1(w[0]) * factor / abs1(dir);
+            let mut w2 = base;
+            w2[2] = w2[0] + dir * t;
+            let res = [res0, 0.0, 1e-9];
+            for roots in [w, w2, base] {
+                let got = check_roots(&wj, &roots, &res, 100.0).is_ok();
+                assert_eq!(
+                    got,
+                    exact(&roots, &res),
+                    "factor {factor}, residual {res0}: {roots:?}"
+                );
+                cases += 1;
+            }
+        }
+    }
+    assert_eq!(cases, 60);
 }
