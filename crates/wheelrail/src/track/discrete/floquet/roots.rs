@@ -581,6 +581,19 @@ fn cold_roots<const NW: usize, const NS: usize>(
     wj: &[C; NW],
     w: &mut [C; NW],
 ) -> Result<[f64; NW]> {
+    if NW == 2 && NS == 1 {
+        // The vertical bay: P(w) = (w − w₀)(w − w₁) + T₀(w − w₁) + T₁(w − w₀) (§5), with
+        // the operations of the general assembly below in its order, less its products by
+        // 1 and 0 (the same values).
+        let (m0, m1) = (ZERO - wj[0], ZERO - wj[1]);
+        let (t0, t1) = (t[0][0][0], t[NW - 1][0][0]);
+        let c0 = (ZERO - wj[1] * m0) + t0 * m1 + t1 * m0;
+        let c1 = (m0 - wj[1]) + t0 + t1;
+        let (r0, r1) = quadratic_roots(ONE, c1, c0)?;
+        w[0] = r0;
+        w[NW - 1] = r1;
+        return Ok(polish_cold(t, wj, w));
+    }
     let mut poly = product_except(wj, [usize::MAX, usize::MAX]);
     for j in 0..NW {
         let tr: C = (0..NS).map(|a| t[j][a][a]).sum();
@@ -610,6 +623,16 @@ fn cold_roots<const NW: usize, const NS: usize>(
     } else {
         aberth_roots(&poly[..=NW], &mut w[..], AberthOptions::default())?;
     }
+    Ok(polish_cold(t, wj, w))
+}
+
+/// The cold roots' polish of [`cold_roots`]: up to three Newton steps on det A(w) each kept
+/// only if it lowers |det A|; the relative residuals.
+fn polish_cold<const NW: usize, const NS: usize>(
+    t: &[[[C; NS]; NS]; NW],
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> [f64; NW] {
     let mut res = [0.0; NW];
     for p in 0..NW {
         let (mut f, mut df, mut mag, _) = det_a(t, wj, w[p]);
@@ -628,7 +651,7 @@ fn cold_roots<const NW: usize, const NS: usize>(
         }
         res[p] = abs1(f) / mag;
     }
-    Ok(res)
+    res
 }
 
 /// The checks of §9.2 on roots `w` with relative residuals `res`.
