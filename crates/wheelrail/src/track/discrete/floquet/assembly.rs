@@ -81,11 +81,15 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
         let q = &mut self.q;
         let mut wj = [ZERO; NW];
         let mut t = [[[ZERO; NS]; NS]; NW];
+        // K_d diagonal (always for N_s = 1; the HWF supports of §3): the products by its
+        // exact zeros are left out below (the same values, `Secular::diag`).
+        let diag = NS == 1 || (kd[0][NS - 1] == ZERO && kd[NS - 1][0] == ZERO);
         let mut sec = Secular {
             g: [[ZERO; 3]; NW],
             kd: [kd[0][0], kd[0][NS - 1], kd[NS - 1][0], kd[NS - 1][NS - 1]],
             tmag: [0.0; NW],
             two: NS == 2,
+            diag,
         };
         for j in 0..NW {
             let (s, c, qj) = half_angle(waves.k[j] * (0.5 * l));
@@ -95,13 +99,21 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
             // T_j = (i sin(k_j L)/2) ρ̂_j s_j s_jᵀ K_d  (5.3)
             let f = 0.5 * i * sin_kl * waves.rho[j];
             let sj = &waves.sup[j];
+            // (s_jᵀ K_d)_b
+            let skd: [C; NS] = if diag {
+                core::array::from_fn(|b| sj[b] * kd[b][b])
+            } else {
+                core::array::from_fn(|b| {
+                    let mut acc = ZERO;
+                    for cc in 0..NS {
+                        acc += sj[cc] * kd[cc][b];
+                    }
+                    acc
+                })
+            };
             for a in 0..NS {
                 for b in 0..NS {
-                    let mut skd = ZERO;
-                    for cc in 0..NS {
-                        skd += sj[cc] * kd[cc][b];
-                    }
-                    t[j][a][b] = f * sj[a] * skd;
+                    t[j][a][b] = f * sj[a] * skd[b];
                 }
             }
             let (s0, s1) = (sj[0], sj[NS - 1]);
@@ -168,6 +180,10 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
         let mut kdnu = [[ZERO; NS]; NW];
         for p in 0..NW {
             for a in 0..NS {
+                if diag {
+                    kdnu[p][a] = kd[a][a] * nu[p][a];
+                    continue;
+                }
                 let mut acc = ZERO;
                 for b in 0..NS {
                     acc += kd[a][b] * nu[p][b];

@@ -106,6 +106,10 @@ pub(super) struct Secular<const NW: usize> {
     pub(super) tmag: [f64; NW],
     /// N_s = 2.
     pub(super) two: bool,
+    /// K_d diagonal (k01 = k10 = 0 exactly, as the HWF supports' L·diag(k_y*, k_φ*) of
+    /// §3): the products by those zeros are left out (adding a product by an exact zero
+    /// does not change a finite sum, so the values are the same).
+    pub(super) diag: bool,
 }
 
 /// (det A, d det A/dw, 1 + Σ_j (|T_j,00| + |T_j,11|)/|w − w_j|, Σ_j 1/(w − w_j)) from the
@@ -124,7 +128,7 @@ fn det_fast<const NW: usize>(sec: &Secular<NW>, wj: &[C; NW], w: C) -> (C, C, f6
     } else {
         det_terms::<NW, 1>(sec, wj, w, &mut y, &mut dy, &mut mag, &mut sr);
     }
-    let (det, ddet) = det_from_y(&y, &dy, &sec.kd, sec.two);
+    let (det, ddet) = det_from_y(&y, &dy, &sec.kd, sec.two, sec.diag);
     (det, ddet, mag, sr)
 }
 
@@ -135,10 +139,21 @@ fn det_fast<const NW: usize>(sec: &Secular<NW>, wj: &[C; NW], w: C) -> (C, C, f6
 /// (and the test reference [`det_fast`]) call it, so that both do the same operations in the
 /// same order.
 #[inline(always)]
-fn det_from_y(y: &[C; 3], dy: &[C; 3], kd: &[C; 4], two: bool) -> (C, C) {
+pub(super) fn det_from_y(y: &[C; 3], dy: &[C; 3], kd: &[C; 4], two: bool, diag: bool) -> (C, C) {
     let [k00, k01, k10, k11] = *kd;
     if !two {
         return (ONE + y[0] * k00, dy[0] * k00);
+    }
+    if diag {
+        // The expressions below with k01 = k10 = 0 (their terms by them dropped).
+        let (a00, a01) = (ONE + y[0] * k00, y[1] * k11);
+        let (a10, a11) = (y[1] * k00, ONE + y[2] * k11);
+        let (d00, d01) = (dy[0] * k00, dy[1] * k11);
+        let (d10, d11) = (dy[1] * k00, dy[2] * k11);
+        return (
+            a00 * a11 - a01 * a10,
+            d00 * a11 + a00 * d11 - d01 * a10 - a01 * d10,
+        );
     }
     // A = I + Y K, A′ = Y′ K.
     let a00 = ONE + y[0] * k00 + y[1] * k10;
@@ -526,7 +541,7 @@ fn det_lanes<const NW: usize>(
         let y = [0, 1, 2].map(|e| C::new(yr[e][p], yi[e][p]));
         let dy = [0, 1, 2].map(|e| C::new(dyr[e][p], dyi[e][p]));
         sr[p] = C::new(srr[p], sri[p]);
-        (f[p], df[p]) = det_from_y(&y, &dy, &sec.kd, sec.two);
+        (f[p], df[p]) = det_from_y(&y, &dy, &sec.kd, sec.two, sec.diag);
     }
     (f, df, mag, sr)
 }

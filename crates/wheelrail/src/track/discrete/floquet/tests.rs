@@ -2,8 +2,8 @@
 //! direct one: C ∓ ΛE assembled entry by entry from (6.1) and factorised on its own.
 
 use super::roots::{
-    check_roots, newton_track, newton_track_first_only, newton_track_plain, newton_track_scalar,
-    Secular,
+    check_roots, det_from_y, newton_track, newton_track_first_only, newton_track_plain,
+    newton_track_scalar, Secular,
 };
 use super::*;
 use crate::track::discrete::DiscreteTrack;
@@ -104,6 +104,7 @@ fn secular_at(
         kd: [kd[0][0], kd[0][1], kd[1][0], kd[1][1]],
         tmag: [0.0; 6],
         two: true,
+        diag: kd[0][1] == ZERO && kd[1][0] == ZERO,
     };
     for j in 0..6 {
         let (s, c, _) = half_angle(waves.k[j] * (0.5 * l));
@@ -279,4 +280,34 @@ fn root_checks_decide_as_their_definition() {
         }
     }
     assert_eq!(cases, 60);
+}
+
+/// det A and (det A)′ from Y with a diagonal K_d: the form without the products by the
+/// zeros (`Secular::diag`) against the full expressions on the same K_d — identical bits
+/// (tolerance 0), on 200 pseudo-random Y, Y′ spanning 1e-6…1e6.
+#[test]
+fn diagonal_support_determinant_equals_the_full_one_bit_for_bit() {
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+        (u - 0.5) * 10f64.powf(12.0 * u - 6.0)
+    };
+    for _ in 0..200 {
+        let kd = [C::new(next(), next()), ZERO, ZERO, C::new(next(), next())];
+        let y: [C; 3] = core::array::from_fn(|_| C::new(next(), next()));
+        let dy: [C; 3] = core::array::from_fn(|_| C::new(next(), next()));
+        let (a, b) = (
+            det_from_y(&y, &dy, &kd, true, true),
+            det_from_y(&y, &dy, &kd, true, false),
+        );
+        for (u, v) in [(a.0, b.0), (a.1, b.1)] {
+            assert!(
+                u.re.to_bits() == v.re.to_bits() && u.im.to_bits() == v.im.to_bits(),
+                "{u} vs {v}"
+            );
+        }
+    }
 }
