@@ -474,8 +474,11 @@ pub(super) fn newton_track<const NW: usize>(
 }
 
 /// Largest number of roots left that [`newton_track`] finishes one by one with [`det_fast`]
-/// rather than with the lanes of [`det_lanes`] (which evaluate every lane).
-const SCALAR_TAIL: usize = 3;
+/// rather than with the lanes of [`det_lanes`] (which evaluate every lane): after the first
+/// evaluation the lanes are worth it only when no root has stopped (measured on the
+/// 1000-frequency sweep: 3 → 38.22 M, 4 → 38.19 M, 5 → 38.14 M, 6 → 38.17 M instructions for
+/// the whole `discrete_cost` run; the roots are the same bits for any value).
+const SCALAR_TAIL: usize = 5;
 
 /// One Newton step of [`newton_track`] at `z` from (det A, (det A)′, residual scale,
 /// Σ_j 1/(z − w_j)) there: the new iterate, and the relative residual if the root has
