@@ -176,6 +176,22 @@ pub(super) fn min_separation(lam: &[C; 6]) -> f64 {
     dn / mn
 }
 
+/// `min_separation(lam) > min` decided by one branch-free pass of the sufficient condition
+/// |λ_i − λ_j|₁ > min·(|λ_i|₁ + |λ_j|₁) for every pair (it implies the test, whose scale is
+/// the larger of the two moduli), and by [`min_separation`] itself when that is not clear
+/// (a NaN included): the same decision, cheaper in the common case of well-separated roots
+/// (the discrete track's warm free-rail roots, `docs/model/discrete_support.md` §9.1 step 1).
+pub(super) fn separated_more_than(lam: &[C; 6], min: f64) -> bool {
+    let a = lam.map(abs1);
+    let mut clear = true;
+    for i in 0..6 {
+        for j in 0..i {
+            clear &= abs1(lam[i] - lam[j]) > min * (a[i] + a[j]);
+        }
+    }
+    clear || min_separation(lam) > min
+}
+
 /// Sensitivity indicators of one residue sum (see [`RootTracker`]).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct SumCondition {

@@ -209,3 +209,38 @@ fn free_rail_low_frequency_root_is_smooth() {
     // The truth the test rests on: the per-frequency expansion is noisy here.
     assert!(old > 1e-10, "expansion {old:e}");
 }
+
+/// [`separated_more_than`] decides as `min_separation(λ) > min` (its definition): six
+/// roots with one pair placed at 0.5, 0.99, 1.01, 1.5, 2.5 and 10 times the threshold
+/// distance (where the branch-free pre-test and the exact test disagree, and where they
+/// agree), a repeated root and a NaN.
+#[test]
+fn separation_pre_test_decides_as_min_separation() {
+    let min = RootTracker::MIN_SEPARATION;
+    let base = [
+        C::new(3.0, -1.0),
+        C::new(-2.0, 0.5),
+        C::new(0.7, 4.0),
+        C::new(-5.0, -3.0),
+        C::new(10.0, 0.2),
+        C::new(0.1, -0.3),
+    ];
+    let dir = C::new(0.8, 0.6);
+    let mut checked = 0;
+    for factor in [0.5, 0.99, 1.01, 1.5, 2.5, 10.0] {
+        let mut lam = base;
+        lam[5] = lam[0] + dir * (min * factor * abs1(lam[0]) / abs1(dir));
+        let exact = min_separation(&lam) > min;
+        assert_eq!(separated_more_than(&lam, min), exact, "factor {factor}");
+        assert_eq!(exact, factor > 1.0, "factor {factor}");
+        checked += 1;
+    }
+    let mut rep = base;
+    rep[3] = rep[1];
+    assert!(!separated_more_than(&rep, min));
+    let mut nan = base;
+    nan[2] = C::new(f64::NAN, 0.0);
+    assert!(!separated_more_than(&nan, min));
+    assert!(separated_more_than(&base, min));
+    assert_eq!(checked, 6);
+}

@@ -337,7 +337,7 @@ impl LateralTrack {
             };
             let mut lam = *roots;
             if aberth_roots_from(&det[..7], &mut lam, opts).is_ok()
-                && min_separation(&lam) > RootTracker::MIN_SEPARATION
+                && separated_more_than(&lam, RootTracker::MIN_SEPARATION)
             {
                 *roots = lam;
                 ok = true;
