@@ -2,7 +2,7 @@
 //! warm (Newton tracking of each root, Aberth–Ehrlich fallback) and their checks
 //! (`docs/model/discrete_support.md` §9.1 step 2, §9.2).
 
-use super::{recip, C, ONE, ZERO};
+use super::{csqrt, recip, C, ONE, ZERO};
 use crate::error::{Error, Result};
 use crate::numerics::poly::{aberth_roots, abs1, quadratic_roots, AberthOptions};
 
@@ -607,9 +607,16 @@ fn cold_roots<const NW: usize, const NS: usize>(
         let (t0, t1) = (t[0][0][0], t[NW - 1][0][0]);
         let c0 = (ZERO - wj[1] * m0) + t0 * m1 + t1 * m0;
         let c1 = (m0 - wj[1]) + t0 + t1;
-        let (r0, r1) = quadratic_roots(ONE, c1, c0)?;
-        w[0] = r0;
-        w[NW - 1] = r1;
+        // Its roots as `quadratic_roots` takes them (q = −(c₁ ± √(c₁² − 4c₀))/2 with the sign
+        // that adds constructively; roots q and c₀/q), with the algebraic square root
+        // [`csqrt`] for the polar one (rounding only; the polish below follows).
+        let sq = csqrt(c1 * c1 - 4.0 * c0);
+        let q = if (c1.conj() * sq).re >= 0.0 {
+            -0.5 * (c1 + sq)
+        } else {
+            -0.5 * (c1 - sq)
+        };
+        (w[0], w[NW - 1]) = if q == ZERO { (q, q) } else { (q, c0 / q) };
         return Ok(polish_cold(t, wj, w));
     }
     let mut poly = product_except(wj, [usize::MAX, usize::MAX]);
