@@ -136,8 +136,8 @@ impl<const N: usize> Lu<N> {
                 let f = row[k] * inv;
                 row[k] = f;
                 if f != Complex64::new(0.0, 0.0) {
-                    for j in (k + 1)..N {
-                        row[j] -= f * rk[j];
+                    for (x, &y) in row[k + 1..].iter_mut().zip(&rk[k + 1..]) {
+                        *x -= f * y;
                     }
                 }
             }
@@ -148,17 +148,18 @@ impl<const N: usize> Lu<N> {
     /// Solve A x = b (the back substitution multiplies by the stored reciprocal pivots).
     pub fn solve(&self, b: &[Complex64; N]) -> [Complex64; N] {
         let mut x: [Complex64; N] = core::array::from_fn(|i| b[self.perm[i]]);
+        // (Slices in place of index ranges: the same operations in the same order.)
         for i in 0..N {
             let mut s = x[i];
-            for j in 0..i {
-                s -= self.lu[i][j] * x[j];
+            for (l, xj) in self.lu[i][..i].iter().zip(&x[..i]) {
+                s -= l * xj;
             }
             x[i] = s;
         }
         for i in (0..N).rev() {
             let mut s = x[i];
-            for j in (i + 1)..N {
-                s -= self.lu[i][j] * x[j];
+            for (u, xj) in self.lu[i][i + 1..].iter().zip(&x[i + 1..]) {
+                s -= u * xj;
             }
             x[i] = s * self.inv_pivot[i];
         }
