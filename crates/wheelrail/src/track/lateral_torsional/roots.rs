@@ -176,6 +176,22 @@ pub(super) fn min_separation(lam: &[C; 6]) -> f64 {
     dn / mn
 }
 
+/// `min_separation(lam) > min` decided by one branch-free pass of the sufficient condition
+/// |λ_i − λ_j|₁ > min·(|λ_i|₁ + |λ_j|₁) for every pair (it implies the test, whose scale is
+/// the larger of the two moduli), and by [`min_separation`] itself when that is not clear
+/// (a NaN included): the same decision, cheaper in the common case of well-separated roots
+/// (the discrete track's warm free-rail roots, `docs/model/discrete_support.md` §9.1 step 1).
+pub(super) fn separated_more_than(lam: &[C; 6], min: f64) -> bool {
+    let a = lam.map(abs1);
+    let mut clear = true;
+    for i in 0..6 {
+        for j in 0..i {
+            clear &= abs1(lam[i] - lam[j]) > min * (a[i] + a[j]);
+        }
+    }
+    clear || min_separation(lam) > min
+}
+
 /// Sensitivity indicators of one residue sum (see [`RootTracker`]).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct SumCondition {
@@ -327,6 +343,58 @@ pub(super) fn visit_waves(
         visit(n, k, adj, f);
     }
     Ok(max_step)
+}
+
+/// The residues of the six roots as given, never polished on the matrix (the discretely
+/// supported track's free rail, `docs/model/discrete_support.md` §9.1 step 1):
+/// `visit(n, k_n, adj Z(λ_n), −i/(2k_n d det Z/dλ(λ_n)))`, everything evaluated at the
+/// given λ_n by the lanes of [`visit_waves`]. Without [`visit_waves`]' threshold on the
+/// matrix Newton step (a sample of the rounding noise of det Z where the polish matters)
+/// the residues are a smooth function of the roots: a rounding-level change of a root
+/// moves them by a rounding-level amount times their condition. The roots must then be
+/// accurate themselves (the polynomial of [`OmegaDet`], §9.1 step 1).
+///
+/// Errors: [`Error::Singular`] if d det Z/dλ vanishes at a root (matrix and polynomial).
+pub(super) fn visit_waves_unpolished(
+    zp: &[[[C; 3]; 4]; 4],
+    det: &[C; 9],
+    lam: &[C; 6],
+    freq_hz: f64,
+    mut visit: impl FnMut(usize, C, Adjugate<'_>, C),
+) -> Result<()> {
+    // Z is symmetric (`docs/model/track.md` §3.2): its upper triangle, the ten cofactors of
+    // the symmetric adjugate, and tr(adj·dZ/dλ) = Σ_i adj_ii dZ_ii + 2 Σ_{i<j} adj_ij dZ_ij.
+    let (z6, dz6) = eval_z_lanes_sym(zp, Lanes::from_slice(lam));
+    let adj6 = sym_adjugate_gen(&z6);
+    let mut diag = Lanes::splat(ZERO);
+    let mut off = Lanes::splat(ZERO);
+    for i in 0..4 {
+        diag = diag + adj6[i][i] * dz6[i][i];
+        for j in i + 1..4 {
+            off = off + adj6[i][j] * dz6[i][j];
+        }
+    }
+    let dd6 = diag + off.twice();
+    let (_, k6, f6) = lane_tail(lam, &dd6, &dd6);
+    for (n, &l) in lam.iter().enumerate() {
+        let dd = dd6.lane(n);
+        if dd != ZERO && dd.is_finite() {
+            visit(n, k6[n], Adjugate::Lane(&adj6, n), f6[n]);
+            continue;
+        }
+        // Fall back on the polynomial derivative (as `visit_waves`).
+        let dd = eval_with_derivative(&det[..7], l).1;
+        if dd == ZERO || !dd.is_finite() {
+            return Err(Error::Singular {
+                what: "HWF dispersion (multiple root)",
+                freq_hz,
+            });
+        }
+        let k = decaying_root(l);
+        let f = C::new(0.0, -1.0) / (2.0 * k * dd);
+        visit(n, k, Adjugate::Lane(&adj6, n), f);
+    }
+    Ok(())
 }
 
 /// For each root n: the matrix Newton step d/dd, the wavenumber k = decaying_root(λ) and

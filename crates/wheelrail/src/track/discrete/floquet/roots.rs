@@ -2,7 +2,7 @@
 //! warm (Newton tracking of each root, Aberth–Ehrlich fallback) and their checks
 //! (`docs/model/discrete_support.md` §9.1 step 2, §9.2).
 
-use super::{recip, C, ONE, ZERO};
+use super::{csqrt, recip, C, ONE, ZERO};
 use crate::error::{Error, Result};
 use crate::numerics::poly::{aberth_roots, abs1, quadratic_roots, AberthOptions};
 
@@ -106,6 +106,10 @@ pub(super) struct Secular<const NW: usize> {
     pub(super) tmag: [f64; NW],
     /// N_s = 2.
     pub(super) two: bool,
+    /// K_d diagonal (k01 = k10 = 0 exactly, as the HWF supports' L·diag(k_y*, k_φ*) of
+    /// §3): the products by those zeros are left out (adding a product by an exact zero
+    /// does not change a finite sum, so the values are the same).
+    pub(super) diag: bool,
 }
 
 /// (det A, d det A/dw, 1 + Σ_j (|T_j,00| + |T_j,11|)/|w − w_j|, Σ_j 1/(w − w_j)) from the
@@ -124,7 +128,7 @@ fn det_fast<const NW: usize>(sec: &Secular<NW>, wj: &[C; NW], w: C) -> (C, C, f6
     } else {
         det_terms::<NW, 1>(sec, wj, w, &mut y, &mut dy, &mut mag, &mut sr);
     }
-    let (det, ddet) = det_from_y(&y, &dy, &sec.kd, sec.two);
+    let (det, ddet) = det_from_y(&y, &dy, &sec.kd, sec.two, sec.diag);
     (det, ddet, mag, sr)
 }
 
@@ -135,10 +139,21 @@ fn det_fast<const NW: usize>(sec: &Secular<NW>, wj: &[C; NW], w: C) -> (C, C, f6
 /// (and the test reference [`det_fast`]) call it, so that both do the same operations in the
 /// same order.
 #[inline(always)]
-fn det_from_y(y: &[C; 3], dy: &[C; 3], kd: &[C; 4], two: bool) -> (C, C) {
+pub(super) fn det_from_y(y: &[C; 3], dy: &[C; 3], kd: &[C; 4], two: bool, diag: bool) -> (C, C) {
     let [k00, k01, k10, k11] = *kd;
     if !two {
         return (ONE + y[0] * k00, dy[0] * k00);
+    }
+    if diag {
+        // The expressions below with k01 = k10 = 0 (their terms by them dropped).
+        let (a00, a01) = (ONE + y[0] * k00, y[1] * k11);
+        let (a10, a11) = (y[1] * k00, ONE + y[2] * k11);
+        let (d00, d01) = (dy[0] * k00, dy[1] * k11);
+        let (d10, d11) = (dy[1] * k00, dy[2] * k11);
+        return (
+            a00 * a11 - a01 * a10,
+            d00 * a11 + a00 * d11 - d01 * a10 - a01 * d10,
+        );
     }
     // A = I + Y K, A′ = Y′ K.
     let a00 = ONE + y[0] * k00 + y[1] * k10;
@@ -459,8 +474,11 @@ pub(super) fn newton_track<const NW: usize>(
 }
 
 /// Largest number of roots left that [`newton_track`] finishes one by one with [`det_fast`]
-/// rather than with the lanes of [`det_lanes`] (which evaluate every lane).
-const SCALAR_TAIL: usize = 3;
+/// rather than with the lanes of [`det_lanes`] (which evaluate every lane): after the first
+/// evaluation the lanes are worth it only when no root has stopped (measured on the
+/// 1000-frequency sweep: 3 → 38.22 M, 4 → 38.19 M, 5 → 38.14 M, 6 → 38.17 M instructions for
+/// the whole `discrete_cost` run; the roots are the same bits for any value).
+const SCALAR_TAIL: usize = 5;
 
 /// One Newton step of [`newton_track`] at `z` from (det A, (det A)′, residual scale,
 /// Σ_j 1/(z − w_j)) there: the new iterate, and the relative residual if the root has
@@ -526,7 +544,7 @@ fn det_lanes<const NW: usize>(
         let y = [0, 1, 2].map(|e| C::new(yr[e][p], yi[e][p]));
         let dy = [0, 1, 2].map(|e| C::new(dyr[e][p], dyi[e][p]));
         sr[p] = C::new(srr[p], sri[p]);
-        (f[p], df[p]) = det_from_y(&y, &dy, &sec.kd, sec.two);
+        (f[p], df[p]) = det_from_y(&y, &dy, &sec.kd, sec.two, sec.diag);
     }
     (f, df, mag, sr)
 }
@@ -581,6 +599,26 @@ fn cold_roots<const NW: usize, const NS: usize>(
     wj: &[C; NW],
     w: &mut [C; NW],
 ) -> Result<[f64; NW]> {
+    if NW == 2 && NS == 1 {
+        // The vertical bay: P(w) = (w − w₀)(w − w₁) + T₀(w − w₁) + T₁(w − w₀) (§5), with
+        // the operations of the general assembly below in its order, less its products by
+        // 1 and 0 (the same values).
+        let (m0, m1) = (ZERO - wj[0], ZERO - wj[1]);
+        let (t0, t1) = (t[0][0][0], t[NW - 1][0][0]);
+        let c0 = (ZERO - wj[1] * m0) + t0 * m1 + t1 * m0;
+        let c1 = (m0 - wj[1]) + t0 + t1;
+        // Its roots as `quadratic_roots` takes them (q = −(c₁ ± √(c₁² − 4c₀))/2 with the sign
+        // that adds constructively; roots q and c₀/q), with the algebraic square root
+        // [`csqrt`] for the polar one (rounding only; the polish below follows).
+        let sq = csqrt(c1 * c1 - 4.0 * c0);
+        let q = if (c1.conj() * sq).re >= 0.0 {
+            -0.5 * (c1 + sq)
+        } else {
+            -0.5 * (c1 - sq)
+        };
+        (w[0], w[NW - 1]) = if q == ZERO { (q, q) } else { (q, c0 / q) };
+        return Ok(polish_cold(t, wj, w));
+    }
     let mut poly = product_except(wj, [usize::MAX, usize::MAX]);
     for j in 0..NW {
         let tr: C = (0..NS).map(|a| t[j][a][a]).sum();
@@ -610,6 +648,16 @@ fn cold_roots<const NW: usize, const NS: usize>(
     } else {
         aberth_roots(&poly[..=NW], &mut w[..], AberthOptions::default())?;
     }
+    Ok(polish_cold(t, wj, w))
+}
+
+/// The cold roots' polish of [`cold_roots`]: up to three Newton steps on det A(w) each kept
+/// only if it lowers |det A|; the relative residuals.
+fn polish_cold<const NW: usize, const NS: usize>(
+    t: &[[[C; NS]; NS]; NW],
+    wj: &[C; NW],
+    w: &mut [C; NW],
+) -> [f64; NW] {
     let mut res = [0.0; NW];
     for p in 0..NW {
         let (mut f, mut df, mut mag, _) = det_a(t, wj, w[p]);
@@ -628,11 +676,11 @@ fn cold_roots<const NW: usize, const NS: usize>(
         }
         res[p] = abs1(f) / mag;
     }
-    Ok(res)
+    res
 }
 
 /// The checks of §9.2 on roots `w` with relative residuals `res`.
-fn check_roots<const NW: usize>(
+pub(super) fn check_roots<const NW: usize>(
     wj: &[C; NW],
     w: &[C; NW],
     res: &[f64; NW],
@@ -641,6 +689,22 @@ fn check_roots<const NW: usize>(
     // |w_p|₁ and |w_j|₁ once (the same values the tests below used to recompute).
     let aw = w.map(abs1);
     let awj = wj.map(abs1);
+    // All checks passed by the sufficient conditions |a − b|₁ > 1e-12 (|a|₁ + |b|₁) (which
+    // imply the tests below, whose scale is the larger of the two), without branches: the
+    // common case. Any doubt (a NaN included) falls to the exact tests, which decide.
+    let mut clear = true;
+    for p in 0..NW {
+        clear &= res[p] <= MAX_RESIDUAL;
+        for j in 0..NW {
+            clear &= abs1(w[p] - wj[j]) > COINCIDENCE * (awj[j] + aw[p]);
+        }
+        for r in 0..p {
+            clear &= abs1(w[p] - w[r]) > COINCIDENCE * (aw[p] + aw[r]);
+        }
+    }
+    if clear {
+        return Ok(());
+    }
     for p in 0..NW {
         if res[p].is_nan() || res[p] > MAX_RESIDUAL {
             return Err(Error::NoConvergence {
