@@ -169,22 +169,43 @@ fn entry_lanes(q: &[C; 3], l: Lanes) -> (Lanes, Lanes) {
     }
 }
 
-/// [`eval_z_lanes`] for a symmetric Z (the HWF's, `docs/model/track.md` §3.2): the upper
-/// triangle, mirrored (inlined, the lower entries are not computed; the free rail of
-/// `docs/model/discrete_support.md` §9.1 step 1).
+/// Z of [`eval_z_lanes`] for a symmetric Z (the HWF's, `docs/model/track.md` §3.2): the
+/// upper triangle, mirrored (inlined, the lower entries are not computed; the free rail of
+/// `docs/model/discrete_support.md` §9.1 step 1). dZ/dλ is left to [`dz_entry_lanes`], which
+/// the caller evaluates where it uses an entry (no second matrix to fill and copy).
 #[inline(always)]
-pub(super) fn eval_z_lanes_sym(p: &[[[C; 3]; 4]; 4], l: Lanes) -> (LMat4, LMat4) {
+pub(super) fn eval_z_lanes_sym(p: &[[[C; 3]; 4]; 4], l: Lanes) -> LMat4 {
     let zero = Lanes::splat(ZERO);
     let mut z = [[zero; 4]; 4];
-    let mut dz = [[zero; 4]; 4];
     for i in 0..4 {
         for j in i..4 {
-            (z[i][j], dz[i][j]) = entry_lanes(&p[i][j], l);
+            z[i][j] = z_entry_lanes(&p[i][j], l);
             z[j][i] = z[i][j];
-            dz[j][i] = dz[i][j];
         }
     }
-    (z, dz)
+    z
+}
+
+/// Z_ij of [`entry_lanes`] alone (the same operations).
+#[inline(always)]
+fn z_entry_lanes(q: &[C; 3], l: Lanes) -> Lanes {
+    let (q0, q1) = (Lanes::splat(q[0]), Lanes::splat(q[1]));
+    if q[2] == ZERO {
+        q0 + l * q1
+    } else {
+        q0 + l * (q1 + l * Lanes::splat(q[2]))
+    }
+}
+
+/// dZ_ij/dλ of [`entry_lanes`] alone (the same operations).
+#[inline(always)]
+pub(super) fn dz_entry_lanes(q: &[C; 3], l: Lanes) -> Lanes {
+    let q1 = Lanes::splat(q[1]);
+    if q[2] == ZERO {
+        q1
+    } else {
+        q1 + l.twice() * Lanes::splat(q[2])
+    }
 }
 
 /// The adjugate of Z at one root, for the visitor of [`visit_waves`]: a lane of the

@@ -364,14 +364,15 @@ pub(super) fn visit_waves_unpolished(
 ) -> Result<()> {
     // Z is symmetric (`docs/model/track.md` §3.2): its upper triangle, the ten cofactors of
     // the symmetric adjugate, and tr(adj·dZ/dλ) = Σ_i adj_ii dZ_ii + 2 Σ_{i<j} adj_ij dZ_ij.
-    let (z6, dz6) = eval_z_lanes_sym(zp, Lanes::from_slice(lam));
+    let l6 = Lanes::from_slice(lam);
+    let z6 = eval_z_lanes_sym(zp, l6);
     let adj6 = sym_adjugate_gen(&z6);
     let mut diag = Lanes::splat(ZERO);
     let mut off = Lanes::splat(ZERO);
     for i in 0..4 {
-        diag = diag + adj6[i][i] * dz6[i][i];
+        diag = diag + adj6[i][i] * dz_entry_lanes(&zp[i][i], l6);
         for j in i + 1..4 {
-            off = off + adj6[i][j] * dz6[i][j];
+            off = off + adj6[i][j] * dz_entry_lanes(&zp[i][j], l6);
         }
     }
     let dd6 = diag + off.twice();
