@@ -45,26 +45,50 @@ pub(crate) fn vertical_support(
     [[supported.support_stiffness(omega_rad_s) * spacing_m]]
 }
 
-/// Free HWF waves factored as R_j = ρ̂_j φ̂_j φ̂_jᵀ (φ̂_j the column of R_j with the largest
-/// diagonal entry), projected on c_R = [1, a, 0, 0], e₂ (loads/responses) and on
-/// c = [0, 0, 1, −z_f], e₄ (supports), §2.
+/// [`lateral_waves_into`] from a zero buffer, the waves returned (the tests' form).
+#[cfg(test)]
 pub(crate) fn lateral_waves(
     free: &LateralTrack,
     freq_hz: f64,
     roots: &mut [C; 6],
     warm: bool,
 ) -> Result<(FreeWaves<6, 2, 2>, bool)> {
+    let mut waves = zero_lateral_waves();
+    let warmed = lateral_waves_into(free, freq_hz, roots, warm, &mut waves)?;
+    Ok((waves, warmed))
+}
+
+/// Free HWF waves with every entry zero (the buffer [`lateral_waves_into`] fills).
+pub(crate) fn zero_lateral_waves() -> FreeWaves<6, 2, 2> {
+    let z = C::new(0.0, 0.0);
+    FreeWaves {
+        k: [z; 6],
+        rho: [z; 6],
+        obs: [[z; 2]; 6],
+        sup: [[z; 2]; 6],
+    }
+}
+
+/// Free HWF waves factored as R_j = ρ̂_j φ̂_j φ̂_jᵀ (φ̂_j the column of R_j with the largest
+/// diagonal entry), projected on c_R = [1, a, 0, 0], e₂ (loads/responses) and on
+/// c = [0, 0, 1, −z_f], e₄ (supports), §2; written into `out` in place (no copy of a
+/// returned value; `out` starts as [`zero_lateral_waves`]). Returns whether the roots were
+/// iterated from `roots` (warm).
+pub(crate) fn lateral_waves_into(
+    free: &LateralTrack,
+    freq_hz: f64,
+    roots: &mut [C; 6],
+    warm: bool,
+    out: &mut FreeWaves<6, 2, 2>,
+) -> Result<bool> {
     let a = free.section().head_lever_m;
     let zf = free.section().foot_centroid_height_m;
-    let mut k = [C::new(0.0, 0.0); 6];
-    let mut rho = [C::new(0.0, 0.0); 6];
-    let mut obs = [[C::new(0.0, 0.0); 2]; 6];
-    let mut sup = [[C::new(0.0, 0.0); 2]; 6];
+    let FreeWaves { k, rho, obs, sup } = out;
     // R_j = f_j adj_j (f_j the scalar residue factor), so R_j = ρ̂_j φ̂_j φ̂_jᵀ with
     // φ̂_j = adj_j e_l and ρ̂_j = f_j/adj_j[l][l] — the same factors as from R_j's own column
     // (R_j e_l = f_j φ̂_j, 1/R_j[l][l] = ρ̂_j/f_j²): only the diagonal and the chosen column
     // of adj_j are read, none multiplied by f_j.
-    let warmed = free.visit_waves_from(freq_hz, roots, warm, |j, kj, r| {
+    free.visit_waves_from(freq_hz, roots, warm, |j, kj, r| {
         k[j] = kj;
         let diag: [C; 4] = core::array::from_fn(|d| r.adjugate(d, d));
         let mut l = 0;
@@ -77,8 +101,7 @@ pub(crate) fn lateral_waves(
         rho[j] = r.factor() / diag[l];
         obs[j] = [phi[0] + a * phi[1], phi[1]];
         sup[j] = [phi[2] - zf * phi[3], phi[3]];
-    })?;
-    Ok((FreeWaves { k, rho, obs, sup }, warmed))
+    })
 }
 
 /// Per-support lateral dynamic stiffness K_d = L·diag(k_y*, k_φ*), §3 (the continuous

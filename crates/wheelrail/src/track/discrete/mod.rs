@@ -209,7 +209,8 @@ impl DiscreteTrack {
         let vkd = free::vertical_support(&self.vertical, omega, l);
         let vertical = Bay::new(&vw, &vkd, l, freq_hz)?;
         let mut start = tracker.start(freq_hz);
-        let (lw, lkd, warm_free) = self.lateral_input(freq_hz, &mut start)?;
+        let mut lw = free::zero_lateral_waves();
+        let (lkd, warm_free) = self.lateral_input(freq_hz, &mut start, &mut lw)?;
         let (free_roots, mut floquet_roots, warm) = start;
         let (lateral, warm_floquet) =
             Bay::new_from(&lw, &lkd, l, freq_hz, &mut floquet_roots, warm)?;
@@ -245,7 +246,8 @@ impl DiscreteTrack {
         let mut w2 = [Complex64::new(0.0, 0.0); 2];
         out.vertical.fill(&vw, &vkd, l, freq_hz, &mut w2, false)?;
         let mut start = tracker.start(freq_hz);
-        let (lw, lkd, warm_free) = self.lateral_input(freq_hz, &mut start)?;
+        let mut lw = free::zero_lateral_waves();
+        let (lkd, warm_free) = self.lateral_input(freq_hz, &mut start, &mut lw)?;
         let (free_roots, mut floquet_roots, warm) = start;
         let warm_floquet = out
             .lateral
@@ -261,17 +263,19 @@ impl DiscreteTrack {
         Ok(())
     }
 
-    /// The lateral free waves (from the start's free-rail roots, which are updated) and
-    /// supports; the flag says whether the roots were iterated from the start.
+    /// The lateral free waves (from the start's free-rail roots, which are updated) into
+    /// `waves` (zero on entry) and the supports; the flag says whether the roots were
+    /// iterated from the start.
     fn lateral_input(
         &self,
         freq_hz: f64,
         start: &mut ([Complex64; 6], [Complex64; 6], bool),
-    ) -> Result<(floquet::FreeWaves<6, 2, 2>, [[Complex64; 2]; 2], bool)> {
+        waves: &mut floquet::FreeWaves<6, 2, 2>,
+    ) -> Result<([[Complex64; 2]; 2], bool)> {
         let warm = start.2;
-        let (lw, warm_free) = free::lateral_waves(&self.lateral_free, freq_hz, &mut start.0, warm)?;
+        let warm_free =
+            free::lateral_waves_into(&self.lateral_free, freq_hz, &mut start.0, warm, waves)?;
         Ok((
-            lw,
             free::lateral_support(&self.support, self.spacing_m),
             warm_free,
         ))
