@@ -361,7 +361,11 @@ fn first_step<const NW: usize>(
             inv2[m][p] = nd;
         }
     }
-    let a: [C; NW] = core::array::from_fn(|p| step[p] * recip(ONE - step[p] * sum[p]));
+    // (A loop rather than `from_fn`, whose closure was left out of line: a call per root.)
+    let mut a = [ZERO; NW];
+    for p in 0..NW {
+        a[p] = step[p] * recip(ONE - step[p] * sum[p]);
+    }
     let mut out = [(ZERO, None); NW];
     for p in 0..NW {
         let small = abs1(step[p]) <= 1e-8 * abs1(z[p]);
