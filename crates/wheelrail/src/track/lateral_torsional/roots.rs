@@ -379,20 +379,21 @@ pub(super) fn visit_waves_unpolished(
     let (_, k6, f6) = lane_tail(lam, &dd6, &dd6);
     for (n, &l) in lam.iter().enumerate() {
         let dd = dd6.lane(n);
-        if dd != ZERO && dd.is_finite() {
-            visit(n, k6[n], Adjugate::Lane(&adj6, n), f6[n]);
-            continue;
-        }
-        // Fall back on the polynomial derivative (as `visit_waves`).
-        let dd = eval_with_derivative(&det[..7], l).1;
-        if dd == ZERO || !dd.is_finite() {
-            return Err(Error::Singular {
-                what: "HWF dispersion (multiple root)",
-                freq_hz,
-            });
-        }
-        let k = decaying_root(l);
-        let f = C::new(0.0, -1.0) / (2.0 * k * dd);
+        // One call of `visit` (so that the compiler can inline it into this loop).
+        let (k, f) = if dd != ZERO && dd.is_finite() {
+            (k6[n], f6[n])
+        } else {
+            // Fall back on the polynomial derivative (as `visit_waves`).
+            let dd = eval_with_derivative(&det[..7], l).1;
+            if dd == ZERO || !dd.is_finite() {
+                return Err(Error::Singular {
+                    what: "HWF dispersion (multiple root)",
+                    freq_hz,
+                });
+            }
+            let k = decaying_root(l);
+            (k, C::new(0.0, -1.0) / (2.0 * k * dd))
+        };
         visit(n, k, Adjugate::Lane(&adj6, n), f);
     }
     Ok(())
