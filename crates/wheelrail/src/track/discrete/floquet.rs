@@ -204,31 +204,46 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
     /// Driving-point projections `out[load][o]` = oᵀq(x₀) for a unit load along each
     /// direction at `x0_m` ∈ [0, L) (7.3 at x = x₀; the propagators are shared).
     pub fn driving_point(&self, x0_m: f64) -> [[C; NO]; NO] {
-        let (p0, p1) = self.propagators(x0_m);
         let mut out = [[ZERO; NO]; NO];
+        if x0_m <= 0.0 {
+            // Above a support the propagators are 1 and q_j (7.3 at x = x₀ = 0):
+            // q(0) = e + E γ_b + diag(q) E γ_a, both products of E in one pass for every
+            // load, the sums in the order of [`Bay::emit`] (the same values as the general
+            // expression, without its products by 1).
+            let mut e = [[ZERO; NW]; NO];
+            let mut ga = [[ZERO; NW]; NO];
+            let mut gb = [[ZERO; NW]; NO];
+            for load in 0..NO {
+                for j in 0..NW {
+                    e[load][j] = self.rho[j] * self.obs[j][load];
+                }
+                (ga[load], gb[load]) = self.amplitudes_at_support(&e[load]);
+            }
+            let mut amp = [[ZERO; NW]; NO];
+            for j in 0..NW {
+                let (mut ra, mut rb) = ([ZERO; NO], [ZERO; NO]);
+                for n in 0..NW {
+                    let ejn = self.em[j][n];
+                    for load in 0..NO {
+                        ra[load] += ejn * ga[load][n];
+                        rb[load] += ejn * gb[load][n];
+                    }
+                }
+                for load in 0..NO {
+                    amp[load][j] = e[load][j] + rb[load] + ra[load] * self.q[j];
+                }
+            }
+            for load in 0..NO {
+                out[load] = self.project(&amp[load]);
+            }
+            return out;
+        }
+        let (p0, p1) = self.propagators(x0_m);
         for (load, o) in out.iter_mut().enumerate() {
             let e: [C; NW] = core::array::from_fn(|j| self.rho[j] * self.obs[j][load]);
-            let amp: [C; NW] = if x0_m <= 0.0 {
-                // Above a support the propagators are 1 and q_j (7.3 at x = x₀ = 0):
-                // q(0) = e + E γ_b + diag(q) E γ_a, both products of E in one pass, the
-                // sums in the order of [`Bay::emit`] (the same values as the general
-                // expression, without its products by 1).
-                let (ga, gb) = self.amplitudes_at_support(&e);
-                let mut amp = [ZERO; NW];
-                for j in 0..NW {
-                    let (mut ra, mut rb) = (ZERO, ZERO);
-                    for n in 0..NW {
-                        ra += self.em[j][n] * ga[n];
-                        rb += self.em[j][n] * gb[n];
-                    }
-                    amp[j] = e[j] + rb + ra * self.q[j];
-                }
-                amp
-            } else {
-                let (ga, gb) = self.amplitudes(&e, &p0, &p1);
-                let (ra, rb) = (self.emit(&ga), self.emit(&gb));
-                core::array::from_fn(|j| e[j] + rb[j] * p0[j] + ra[j] * p1[j])
-            };
+            let (ga, gb) = self.amplitudes(&e, &p0, &p1);
+            let (ra, rb) = (self.emit(&ga), self.emit(&gb));
+            let amp: [C; NW] = core::array::from_fn(|j| e[j] + rb[j] * p0[j] + ra[j] * p1[j]);
             *o = self.project(&amp);
         }
         out
