@@ -102,7 +102,7 @@ fn csqrt(z: C) -> C {
 /// sin z, cos z and e^{−2iz} for z = kL/2 (complex), one `sin_cos` and one exponential:
 /// directly from the real and imaginary parts for |z| < 1 (no cancellation as kL → 0), from
 /// e^{∓iz} otherwise (no cancellation for strongly decaying waves, whose e^{−2iz} is tiny).
-#[inline]
+#[inline(always)]
 fn half_angle(z: C) -> (C, C, C) {
     if abs1(z) < 1.0 {
         let (sx, cx) = z.re.sin_cos();
