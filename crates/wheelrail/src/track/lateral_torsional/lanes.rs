@@ -175,15 +175,17 @@ fn entry_lanes(q: &[C; 3], l: Lanes) -> (Lanes, Lanes) {
 /// the caller evaluates where it uses an entry (no second matrix to fill and copy).
 #[inline(always)]
 pub(super) fn eval_z_lanes_sym(p: &[[[C; 3]; 4]; 4], l: Lanes) -> LMat4 {
-    let zero = Lanes::splat(ZERO);
-    let mut z = [[zero; 4]; 4];
-    for i in 0..4 {
-        for j in i..4 {
-            z[i][j] = z_entry_lanes(&p[i][j], l);
-            z[j][i] = z[i][j];
-        }
-    }
-    z
+    // Written out (no zero-filled matrix overwritten entry by entry).
+    let e = |i: usize, j: usize| z_entry_lanes(&p[i][j], l);
+    let (z00, z01, z02, z03) = (e(0, 0), e(0, 1), e(0, 2), e(0, 3));
+    let (z11, z12, z13) = (e(1, 1), e(1, 2), e(1, 3));
+    let (z22, z23, z33) = (e(2, 2), e(2, 3), e(3, 3));
+    [
+        [z00, z01, z02, z03],
+        [z01, z11, z12, z13],
+        [z02, z12, z22, z23],
+        [z03, z13, z23, z33],
+    ]
 }
 
 /// Z_ij of [`entry_lanes`] alone (the same operations).
