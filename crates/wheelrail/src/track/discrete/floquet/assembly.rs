@@ -209,7 +209,8 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
                 self.lu.matrix_mut()[j][p] = u * qj;
             }
         }
-        let singular = Error::Singular {
+        // (Built only on the error path: constructing and dropping it on every call cost.)
+        let singular = || Error::Singular {
             what: "loaded-bay system C ∓ ΛE of the periodic track",
             freq_hz,
         };
@@ -217,7 +218,7 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
             // |q_j| < 1 and |μ_p| < 1 with damping; an exact zero factor is singular.
             let f = [ONE + q[j], ONE - q[j], ONE - mu[j], ONE + mu[j]];
             if f.iter().any(|z| z.norm_sqr() == 0.0) {
-                return Err(singular);
+                return Err(singular());
             }
             self.row_minus[j] = recip(f[0]);
             self.row_plus[j] = recip(f[1]);
@@ -225,7 +226,7 @@ impl<const NW: usize, const NO: usize, const NS: usize> Bay<NW, NO, NS> {
             self.col_plus[j] = recip(f[3]);
         }
         if !self.lu.refactor() {
-            return Err(singular);
+            return Err(singular());
         }
         Ok(warmed)
     }
