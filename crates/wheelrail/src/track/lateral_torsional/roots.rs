@@ -364,34 +364,36 @@ pub(super) fn visit_waves_unpolished(
 ) -> Result<()> {
     // Z is symmetric (`docs/model/track.md` §3.2): its upper triangle, the ten cofactors of
     // the symmetric adjugate, and tr(adj·dZ/dλ) = Σ_i adj_ii dZ_ii + 2 Σ_{i<j} adj_ij dZ_ij.
-    let (z6, dz6) = eval_z_lanes_sym(zp, Lanes::from_slice(lam));
+    let l6 = Lanes::from_slice(lam);
+    let z6 = eval_z_lanes_sym(zp, l6);
     let adj6 = sym_adjugate_gen(&z6);
     let mut diag = Lanes::splat(ZERO);
     let mut off = Lanes::splat(ZERO);
     for i in 0..4 {
-        diag = diag + adj6[i][i] * dz6[i][i];
+        diag = diag + adj6[i][i] * dz_entry_lanes(&zp[i][i], l6);
         for j in i + 1..4 {
-            off = off + adj6[i][j] * dz6[i][j];
+            off = off + adj6[i][j] * dz_entry_lanes(&zp[i][j], l6);
         }
     }
     let dd6 = diag + off.twice();
     let (_, k6, f6) = lane_tail(lam, &dd6, &dd6);
     for (n, &l) in lam.iter().enumerate() {
         let dd = dd6.lane(n);
-        if dd != ZERO && dd.is_finite() {
-            visit(n, k6[n], Adjugate::Lane(&adj6, n), f6[n]);
-            continue;
-        }
-        // Fall back on the polynomial derivative (as `visit_waves`).
-        let dd = eval_with_derivative(&det[..7], l).1;
-        if dd == ZERO || !dd.is_finite() {
-            return Err(Error::Singular {
-                what: "HWF dispersion (multiple root)",
-                freq_hz,
-            });
-        }
-        let k = decaying_root(l);
-        let f = C::new(0.0, -1.0) / (2.0 * k * dd);
+        // One call of `visit` (so that the compiler can inline it into this loop).
+        let (k, f) = if dd != ZERO && dd.is_finite() {
+            (k6[n], f6[n])
+        } else {
+            // Fall back on the polynomial derivative (as `visit_waves`).
+            let dd = eval_with_derivative(&det[..7], l).1;
+            if dd == ZERO || !dd.is_finite() {
+                return Err(Error::Singular {
+                    what: "HWF dispersion (multiple root)",
+                    freq_hz,
+                });
+            }
+            let k = decaying_root(l);
+            (k, C::new(0.0, -1.0) / (2.0 * k * dd))
+        };
         visit(n, k, Adjugate::Lane(&adj6, n), f);
     }
     Ok(())
