@@ -7,6 +7,8 @@
 
 mod common;
 mod fastsim_speed;
+mod moving_closed_form;
+mod moving_drag;
 mod moving_green;
 mod pass_checks;
 mod rail_fit;

@@ -20,6 +20,7 @@ mod track_damping;
 mod track_discrete;
 mod track_discrete_causal;
 mod track_lateral;
+mod track_moving_load;
 mod track_sweep;
 mod track_vertical;
 mod wheel;
