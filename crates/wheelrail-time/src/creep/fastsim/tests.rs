@@ -5,6 +5,19 @@ use wheelrail::contact::low_spin::LowSpinLaw;
 use wheelrail::geometry::SteadyGeometry;
 use wheelrail::Model;
 
+/// The friction of these tests: constant μ, or falling from μ to 0.6 μ with a 0.5 m/s decay.
+fn test_friction(mu: f64, falling: bool) -> Friction {
+    if falling {
+        Friction::Falling {
+            static_mu: mu,
+            kinetic_mu: 0.6 * mu,
+            decay_speed_m_s: 0.5,
+        }
+    } else {
+        Friction::Constant(mu)
+    }
+}
+
 /// Largest difference of two slices relative to the largest entry of `b`.
 fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
     let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);
@@ -47,15 +60,7 @@ fn material_paths_equal_the_substep_reference() {
         (120, 20, 0.15, true, FastsimForm::Fused),
     ] {
         let kind = LawKind::Fastsim { nx, ny };
-        let friction = if falling {
-            Friction::Falling {
-                static_mu: mu,
-                kinetic_mu: 0.6 * mu,
-                decay_speed_m_s: 0.5,
-            }
-        } else {
-            Friction::Constant(mu)
-        };
+        let friction = test_friction(mu, falling);
         let mut law = Law::new(&m, kind, friction, ls.hertz.g).unwrap();
         law.fastsim_form = form;
         let h = 1e-5;
@@ -154,15 +159,7 @@ fn the_state_shift_is_the_linearised_law() {
         (0.3, false, FastsimForm::Flat),
         (0.3, true, FastsimForm::Flat),
     ] {
-        let friction = if falling {
-            Friction::Falling {
-                static_mu: mu,
-                kinetic_mu: 0.6 * mu,
-                decay_speed_m_s: 0.5,
-            }
-        } else {
-            Friction::Constant(mu)
-        };
+        let friction = test_friction(mu, falling);
         let mut law = Law::new(
             &m,
             LawKind::Fastsim { nx: 50, ny: 50 },
@@ -281,15 +278,7 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
         (50, 50, 0.3, false, FastsimForm::Flat),
         (7, 9, 0.3, true, FastsimForm::Flat),
     ] {
-        let friction = if falling {
-            Friction::Falling {
-                static_mu: mu,
-                kinetic_mu: 0.6 * mu,
-                decay_speed_m_s: 0.5,
-            }
-        } else {
-            Friction::Constant(mu)
-        };
+        let friction = test_friction(mu, falling);
         let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
         law.fastsim_form = form;
         let h = 1e-5;
