@@ -19,6 +19,7 @@ mod stability;
 mod track_damping;
 mod track_discrete;
 mod track_discrete_causal;
+mod track_discrete_floquet_floor;
 mod track_lateral;
 mod track_moving_load;
 mod track_sweep;

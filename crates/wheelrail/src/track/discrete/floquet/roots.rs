@@ -14,6 +14,25 @@ pub(super) const MAX_WAVES: usize = 7;
 const COINCIDENCE: f64 = 1e-12;
 /// Largest relative residual |det A(w)| / (1 + Σ|terms|) accepted after the polish (§9.2).
 const MAX_RESIDUAL: f64 = 1e-8;
+/// The rounding floor of a root in f64 (`docs/model/discrete_support.md` §9.2): a residual
+/// |det A(w)| ≤ `ROUNDING_FLOOR` · |w|₁ · |(det A)′(w)| (a Newton correction within ≈ 4 units
+/// of the last place of w, 4 · 2⁻⁵³) is the smallest that the representable w near the root
+/// can give, and passes the test as well.
+const ROUNDING_FLOOR: f64 = 2.0 * f64::EPSILON;
+
+/// The relative residual of the checks of §9.2 for the cold polish and the warm Aberth
+/// fallback (`docs/model/discrete_support.md` §9.2): |det A(w)| over the larger of the
+/// terms' scale `mag` = 1 + Σ|T_j/(w − w_j)| and the rounding floor
+/// [`ROUNDING_FLOOR`] · |w|₁ · |(det A)′(w)| / [`MAX_RESIDUAL`], so that the 1e-8 test passes
+/// a root whose residual is either 1e-8 of the terms or at the floor that the rounding of w
+/// itself sets (a root within ≈ 1e-10 relative of a pole whose T_j is small, where
+/// |(det A)′| ≈ |det A − 1|/|w − w_j| is ~1e9 and no f64 w has |det A| ≤ 1e-8 mag). Only
+/// the acceptance depends on it, never an iterate.
+#[inline]
+fn cold_residual(f: C, df: C, mag: f64, w: C) -> f64 {
+    let floor = ROUNDING_FLOOR * abs1(w) * abs1(df) * (1.0 / MAX_RESIDUAL);
+    abs1(f) / mag.max(floor)
+}
 
 /// det(I + X) and its derivative for the N_s × N_s matrix X = Σ_j T_j/(w − w_j)
 /// (`docs/model/discrete_support.md` (5.3)); returns (det, d det/dw, magnitude of the terms,
@@ -568,7 +587,7 @@ fn rational_aberth<const NW: usize, const NS: usize>(
         let mut small = true;
         for p in 0..NW {
             let (f, df, mag, sr) = det_a(t, wj, w[p]);
-            res[p] = abs1(f) / mag;
+            res[p] = cold_residual(f, df, mag, w[p]);
             // P/P′ = f/(f′ + f Σ r)
             step[p] = f * recip(df + f * sr);
             if !step[p].is_finite() {
@@ -678,7 +697,7 @@ fn polish_cold<const NW: usize, const NS: usize>(
                 break;
             }
         }
-        res[p] = abs1(f) / mag;
+        res[p] = cold_residual(f, df, mag, w[p]);
     }
     res
 }
