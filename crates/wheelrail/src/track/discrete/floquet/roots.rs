@@ -27,9 +27,14 @@ const ROUNDING_FLOOR: f64 = 2.0 * f64::EPSILON;
 /// a root whose residual is either 1e-8 of the terms or at the floor that the rounding of w
 /// itself sets (a root within ≈ 1e-10 relative of a pole whose T_j is small, where
 /// |(det A)′| ≈ |det A − 1|/|w − w_j| is ~1e9 and no f64 w has |det A| ≤ 1e-8 mag). Only
-/// the acceptance depends on it, never an iterate.
+/// the acceptance depends on it, never an iterate. The floor is formed only when the terms'
+/// test fails (the common case pays one comparison; a passing residual is the same number).
 #[inline]
 fn cold_residual(f: C, df: C, mag: f64, w: C) -> f64 {
+    let r = abs1(f) / mag;
+    if r <= MAX_RESIDUAL {
+        return r;
+    }
     let floor = ROUNDING_FLOOR * abs1(w) * abs1(df) * (1.0 / MAX_RESIDUAL);
     abs1(f) / mag.max(floor)
 }
