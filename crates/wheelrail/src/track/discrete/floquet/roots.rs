@@ -25,8 +25,9 @@ const ROUNDING_FLOOR: f64 = 2.0 * f64::EPSILON;
 /// terms' scale `mag` = 1 + Σ|T_j/(w − w_j)| and the rounding floor
 /// [`ROUNDING_FLOOR`] · |w|₁ · |(det A)′(w)| / [`MAX_RESIDUAL`], so that the 1e-8 test passes
 /// a root whose residual is either 1e-8 of the terms or at the floor that the rounding of w
-/// itself sets (a root within ≈ 1e-10 relative of a pole whose T_j is small, where
-/// |(det A)′| ≈ |det A − 1|/|w − w_j| is ~1e9 and no f64 w has |det A| ≤ 1e-8 mag). Only
+/// itself sets (a root within ≈ 1e-10 relative of a pole w_j whose T_j is small: there
+/// det A ≈ a + b/(w − w_j), |(det A)′| ≈ |a|/|w − w_j| is ~5e9 at the root and no f64 w has
+/// |det A| ≤ 1e-8 mag). Only
 /// the acceptance depends on it, never an iterate. The floor is formed only when the terms'
 /// test fails (the common case pays one comparison; a passing residual is the same number).
 #[inline]
@@ -680,7 +681,7 @@ fn cold_roots<const NW: usize, const NS: usize>(
 }
 
 /// The cold roots' polish of [`cold_roots`]: up to three Newton steps on det A(w) each kept
-/// only if it lowers |det A|; the relative residuals.
+/// only if it lowers |det A|; the relative residuals ([`cold_residual`]).
 fn polish_cold<const NW: usize, const NS: usize>(
     t: &[[[C; NS]; NS]; NW],
     wj: &[C; NW],
