@@ -311,13 +311,19 @@ impl Law {
 /// evaluation's constants.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sensitivity {
+    /// Per cell of the final patches g, strip j's cell i ∈ [lo_j, hi_j] at `offs[j] + i − lo_j`
+    /// (the fused form: the patches one after the other, no zeros between them).
     g: Vec<f64>,
-    /// Per cell r = g/(μp_z)² in slip, 0 in stick (time_domain.md §3.5 j).
+    /// Per cell r = g/(μp_z)² in slip, 0 in stick (time_domain.md §3.5 j), as `g`.
     r: Vec<f64>,
+    /// Per strip, the index in `g`, `r` of the final patch's first cell.
+    offs: Vec<usize>,
     ranges: Vec<[isize; 4]>,
     /// Per strip, the patch [lo, hi] at t_k, k = 0 … m (strip-major), and a at t_k.
     patches: Vec<[isize; 2]>,
     a_sub: Vec<f64>,
+    /// The cell centres x_i of the grid (time_domain.md §3.5 c), the evaluation's.
+    xs: Vec<f64>,
     input: CreepInput,
     cells: usize,
     l: (f64, f64, f64),
@@ -329,90 +335,112 @@ pub struct Sensitivity {
 }
 
 /// The shift of one cell (time_domain.md §3.5 i): δτ = u in stick (g < 0), else
-/// g(I − e eᵀ)u + τ(radial + δP/P (1/3 + (2/3) q/(1 − η² − q))), q = x²/a², e = τ/|τ|;
-/// g e eᵀ = r τ τᵀ with r = g/(μp_z)² (|τ| = μp_z in slip; §3.5 j), so one division per
-/// cell (the load term's); selects, no branches.
+/// g(I − e eᵀ)u + τ·rad, e = τ/|τ|, with the radial factor `rad` of [`LoadTerm`];
+/// g e eᵀ = r τ τᵀ with r = g/(μp_z)² (|τ| = μp_z in slip; §3.5 j); selects, no branches.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn shift_cell(
-    tx: f64,
-    ty: f64,
-    g: f64,
-    r: f64,
-    ux: f64,
-    uy: f64,
-    x: f64,
-    rim0: f64,
-    ia2: f64,
-    radial: f64,
-    dlnp: f64,
-) -> (f64, f64) {
+fn shift_cell(tx: f64, ty: f64, g: f64, r: f64, ux: f64, uy: f64, rad: f64) -> (f64, f64) {
     let eu = (tx * ux + ty * uy) * r;
-    let q = x * x * ia2;
-    let rim = rim0 - q;
-    let rim = if rim > 1e-3 { rim } else { 1e-3 };
-    let rad = radial + dlnp * (1.0 / 3.0 + 2.0 / 3.0 * q / rim);
     let sx = g * ux - tx * eu + tx * rad;
     let sy = g * uy - ty * eu + ty * rad;
     let stick = g < 0.0;
     (if stick { ux } else { sx }, if stick { uy } else { sy })
 }
 
-/// The constants of the bulk of one strip's state shift (time_domain.md §3.5 i): cell c at
-/// x = (half − (p0 + c))Δx, u = (ux, ay + by x).
-struct BulkShift {
-    half: f64,
-    p0: f64,
-    dx: f64,
-    ux: f64,
-    ay: f64,
-    by: f64,
+/// The radial factor of a slipping cell's shift (time_domain.md §3.5 i): rad = κ·δξ +
+/// δP/P (1/3 + (2/3) q/(1 − η² − q)), q = x²/a², the load's term through the bound μp_z.
+/// A function of the strip's η² and the cell's x only, so computed once per strip over its
+/// final patch and shared by the strips j and ny − 1 − j (the same η², checked bit for bit):
+/// the shift's one division per cell becomes one per two cells, out of the bulk loop.
+struct LoadTerm {
     rim0: f64,
     ia2: f64,
     radial: f64,
     dlnp: f64,
 }
 
-impl BulkShift {
-    /// The shift of the cells (tx, ty) with factors `gs` (branch-free, it vectorises), in
-    /// its AVX2 compilation where the processor has it (time_domain.md §3.5 j; the same
-    /// bits).
-    fn run(&self, tx: &mut [f64], ty: &mut [f64], gr: (&[f64], &[f64])) {
+impl LoadTerm {
+    /// `rad[c]` for the cell centres `xs[c]` (branch-free, it vectorises), in its AVX2
+    /// compilation where the processor has it (time_domain.md §3.5 j; the same bits).
+    fn run(&self, xs: &[f64], rad: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]
         if simd::avx2() {
             // SAFETY: the processor has AVX2 (checked at run time just above).
-            return unsafe { self.run_avx2(tx, ty, gr) };
+            return unsafe { self.run_avx2(xs, rad) };
         }
-        self.body(tx, ty, gr);
+        self.body(xs, rad);
+    }
+
+    /// [`LoadTerm::body`] compiled with AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn run_avx2(&self, xs: &[f64], rad: &mut [f64]) {
+        self.body(xs, rad);
+    }
+
+    #[inline(always)]
+    fn body(&self, xs: &[f64], rad: &mut [f64]) {
+        let n = xs.len();
+        let rad = &mut rad[..n];
+        for c in 0..n {
+            let x = xs[c];
+            let q = x * x * self.ia2;
+            let rim = self.rim0 - q;
+            let rim = if rim > 1e-3 { rim } else { 1e-3 };
+            rad[c] = self.radial + self.dlnp * (1.0 / 3.0 + 2.0 / 3.0 * q / rim);
+        }
+    }
+}
+
+/// The constants of the bulk of one strip's state shift (time_domain.md §3.5 i): cell c at
+/// the grid's x_c, u = (ux, ay + by x).
+struct BulkShift {
+    ux: f64,
+    ay: f64,
+    by: f64,
+}
+
+impl BulkShift {
+    /// The shift of the cells (tx, ty) at `xs` with factors `gs`, `rs` and radial factors
+    /// `rad` (branch-free, it vectorises), in its AVX2 compilation where the processor has
+    /// it (time_domain.md §3.5 j; the same bits).
+    fn run(&self, xs: &[f64], rad: &[f64], tx: &mut [f64], ty: &mut [f64], gr: (&[f64], &[f64])) {
+        #[cfg(target_arch = "x86_64")]
+        if simd::avx2() {
+            // SAFETY: the processor has AVX2 (checked at run time just above).
+            return unsafe { self.run_avx2(xs, rad, tx, ty, gr) };
+        }
+        self.body(xs, rad, tx, ty, gr);
     }
 
     /// [`BulkShift::body`] compiled with AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn run_avx2(&self, tx: &mut [f64], ty: &mut [f64], gr: (&[f64], &[f64])) {
-        self.body(tx, ty, gr);
+    fn run_avx2(
+        &self,
+        xs: &[f64],
+        rad: &[f64],
+        tx: &mut [f64],
+        ty: &mut [f64],
+        gr: (&[f64], &[f64]),
+    ) {
+        self.body(xs, rad, tx, ty, gr);
     }
 
     #[inline(always)]
-    fn body(&self, tx: &mut [f64], ty: &mut [f64], (gs, rs): (&[f64], &[f64])) {
+    fn body(
+        &self,
+        xs: &[f64],
+        rad: &[f64],
+        tx: &mut [f64],
+        ty: &mut [f64],
+        (gs, rs): (&[f64], &[f64]),
+    ) {
         let n = gs.len();
-        let (tx, ty, rs) = (&mut tx[..n], &mut ty[..n], &rs[..n]);
+        let (xs, rad, tx, ty, rs) = (&xs[..n], &rad[..n], &mut tx[..n], &mut ty[..n], &rs[..n]);
         for c in 0..n {
-            let x = (self.half - (self.p0 + c as f64)) * self.dx;
-            let uy = self.ay + self.by * x;
-            let (dtx, dty) = shift_cell(
-                tx[c],
-                ty[c],
-                gs[c],
-                rs[c],
-                self.ux,
-                uy,
-                x,
-                self.rim0,
-                self.ia2,
-                self.radial,
-                self.dlnp,
-            );
+            let uy = self.ay + self.by * xs[c];
+            let (dtx, dty) = shift_cell(tx[c], ty[c], gs[c], rs[c], self.ux, uy, rad[c]);
             tx[c] += dtx;
             ty[c] += dty;
         }
@@ -420,9 +448,16 @@ impl BulkShift {
 }
 
 impl Sensitivity {
+    /// g of cell k of the state (strip-major; 0 outside the final patch).
     #[cfg(test)]
     pub(super) fn g_at(&self, k: usize) -> f64 {
-        self.g[k]
+        let (j, i) = ((k / self.cells), (k % self.cells) as isize);
+        let [lo, hi, ..] = self.ranges[j];
+        if i >= lo && i <= hi {
+            self.g[self.offs[j] + (i - lo) as usize]
+        } else {
+            0.0
+        }
     }
 }
 
@@ -443,6 +478,7 @@ impl Law {
         let n = sens.cells;
         if n != out.cells
             || sens.ranges.len() != out.ny
+            || sens.xs.len() != n
             || sens.input.load_n.is_nan()
             || sens.input.load_n <= 0.0
         {
@@ -464,6 +500,7 @@ impl Law {
         let [an, bn] = from.semi_axes_m;
         let dx = out.dx_m;
         let ny = out.ny;
+        let xs = &sens.xs[..];
         // the entry value at `to` of cell i on strip j (time_domain.md §3.5 c)
         let (t1, t2, t3) = flexibilities(self, to.semi_axes_m[0], to.semi_axes_m[1]);
         let mu_to = self
@@ -474,7 +511,7 @@ impl Law {
         let pz_to = 2.0 * to.load_n / (std::f64::consts::PI * at * bt);
         let entry = |j: usize, i: isize| {
             let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
-            let x = (n as f64 / 2.0 - i as f64 - 0.5) * dx;
+            let x = xs[i as usize];
             let len = at * (1.0 - eta * eta).sqrt() - x;
             let wx = to.xi[0] / t1 - to.xi[2] * bt * eta / t3;
             let wy = to.xi[1] / t2 + to.xi[2] * x / t3;
@@ -487,7 +524,38 @@ impl Law {
                 (ttx, tty)
             }
         };
-        for (j, r) in sens.ranges.iter().enumerate() {
+        let m = sens.a_sub.len() - 1;
+        let hdx = 0.5 * dx;
+        // Per sub-step k the path weights k/m, ½Δx k/m, ½Δx (k − 1)/m (the same expressions
+        // as per cell before), and the bulk's X − F x (the same for every strip).
+        let wk: Vec<[f64; 3]> = (0..=m)
+            .map(|k| {
+                let kf = k as f64 / m as f64;
+                let w_old = if k > 0 {
+                    hdx * (k - 1) as f64 / m as f64
+                } else {
+                    0.0
+                };
+                [kf, hdx * kf, w_old]
+            })
+            .collect();
+        let gx: f64 = (1..=m)
+            .map(|k| {
+                let (kf, q) = (k as f64 / m as f64, (m - k) as f64);
+                hdx * ((kf - 1.0 / m as f64) * (q + 1.0) * dx + kf * q * dx)
+            })
+            .sum();
+        let ia2 = 1.0 / (an * an);
+        // the radial factors of the strip's final patch, kept for its mirror strip
+        let mut rad = vec![0.0; n];
+        let mut rad_key: Option<(u64, isize, isize)> = None;
+        // the strips in the order 0, ny − 1, 1, ny − 2, … (each writes only its own row)
+        let order = (0..ny.div_ceil(2)).flat_map(|j| {
+            let jm = ny - 1 - j;
+            std::iter::once(j).chain((jm != j).then_some(jm))
+        });
+        for j in order {
+            let r = &sens.ranges[j];
             let entry_at = |i: isize| entry(j, i);
             let [lo, hi, _, _] = *r;
             if lo > hi {
@@ -497,11 +565,8 @@ impl Law {
             let yn = bn * eta;
             let row = j * n;
             let root = (1.0 - eta * eta).sqrt();
-            let m = sens.a_sub.len() - 1;
             let patch = &sens.patches[j * (m + 1)..(j + 1) * (m + 1)];
             let inside = |k: usize, c: isize| c >= patch[k][0] && c <= patch[k][1];
-            let hdx = 0.5 * dx;
-            let xc = |c: isize| (n as f64 / 2.0 - c as f64 - 0.5) * dx;
             // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k): F = Δx m/2,
             // X = F x + G (the increments at the upstream positions x + (m − k)Δx).
             let (mut b0, mut b1) = (lo, hi);
@@ -510,40 +575,37 @@ impl Law {
                 b0 = b0.max(pk[0] + q);
                 b1 = b1.min(pk[1] + q);
             }
-            let gx: f64 = (1..=m)
-                .map(|k| {
-                    let (kf, q) = (k as f64 / m as f64, (m - k) as f64);
-                    hdx * ((kf - 1.0 / m as f64) * (q + 1.0) * dx + kf * q * dx)
-                })
-                .sum();
             let (p0, p1) = (b0.max(lo), b1.min(hi));
             let rim0 = 1.0 - eta * eta;
-            let ia2 = 1.0 / (an * an);
-            let half = n as f64 / 2.0 - 0.5;
-            if p0 <= p1 {
-                // bulk paths, branch-free (it vectorises): u = F(ux0, a_y + b_y x)
-                let (ux, ay, by) = (
-                    sens.fup * -(d[0] * il1 - d[2] * yn * il3),
-                    -(sens.fup * d[1] * il2 + gx * d[2] * il3),
-                    -(sens.fup * d[2] * il3),
-                );
-                let (a, b) = (row + p0 as usize, row + p1 as usize + 1);
-                let bulk = BulkShift {
-                    half,
-                    p0: p0 as f64,
-                    dx,
-                    ux,
-                    ay,
-                    by,
+            let (lu, hu) = (lo as usize, hi as usize);
+            let key = (rim0.to_bits(), lo, hi);
+            if rad_key != Some(key) {
+                let lt = LoadTerm {
                     rim0,
                     ia2,
                     radial,
                     dlnp,
                 };
+                lt.run(&xs[lu..=hu], &mut rad[lu..=hu]);
+                rad_key = Some(key);
+            }
+            let off = sens.offs[j];
+            // the index in g, r of cell i of this strip's final patch
+            let gi = |i: usize| off + (i - lu);
+            if p0 <= p1 {
+                // bulk paths, branch-free (it vectorises): u = F(ux0, a_y + b_y x)
+                let bulk = BulkShift {
+                    ux: sens.fup * -(d[0] * il1 - d[2] * yn * il3),
+                    ay: -(sens.fup * d[1] * il2 + gx * d[2] * il3),
+                    by: -(sens.fup * d[2] * il3),
+                };
+                let (a, b) = (p0 as usize, p1 as usize + 1);
                 bulk.run(
-                    &mut out.tx[a..b],
-                    &mut out.ty[a..b],
-                    (&sens.g[a..b], &sens.r[a..b]),
+                    &xs[a..b],
+                    &rad[a..b],
+                    &mut out.tx[row + a..row + b],
+                    &mut out.ty[row + a..row + b],
+                    (&sens.g[gi(a)..gi(b)], &sens.r[gi(a)..gi(b)]),
                 );
             }
             for i in (lo..p0.min(hi + 1)).chain((p1 + 1).max(lo)..=hi) {
@@ -555,11 +617,9 @@ impl Law {
                 let mut c = i;
                 let mut k = m;
                 while k > 0 {
-                    let x = xc(c);
-                    let kf = k as f64 / m as f64;
+                    let x = xs[c as usize];
+                    let [kf, w_new, w_old] = wk[k];
                     if c >= 1 && inside(k - 1, c - 1) {
-                        let w_new = hdx * kf;
-                        let w_old = hdx * (k - 1) as f64 / m as f64;
                         f += w_new + w_old;
                         fx += w_new * x + w_old * (x + dx);
                         c -= 1;
@@ -579,15 +639,11 @@ impl Law {
                 let (dtx, dty) = shift_cell(
                     out.tx[k],
                     out.ty[k],
-                    sens.g[k],
-                    sens.r[k],
+                    sens.g[gi(iu)],
+                    sens.r[gi(iu)],
                     ux,
                     uy,
-                    xc(i),
-                    rim0,
-                    ia2,
-                    radial,
-                    dlnp,
+                    rad[iu],
                 );
                 out.tx[k] += dtx;
                 out.ty[k] += dty;

@@ -247,6 +247,34 @@ impl Scratch {
             ..Scratch::new(n, m)
         }
     }
+
+    /// Whether the buffers fit a grid of `n` cells and `m` sub-steps (`fused`: with the fused
+    /// form's).
+    fn fits(&self, n: usize, m: usize, fused: bool) -> bool {
+        self.steps.len() == m + 1 && self.bufs[0].len() == n && (!fused || self.cells[0].len() == n)
+    }
+}
+
+thread_local! {
+    /// The work buffers of the last evaluation on this thread, reused by the next one of the
+    /// same grid (time_domain.md §3.5 i, sixth round): every cell a strip reads in them it
+    /// has written before in the same strip (as from strip to strip), so what an earlier
+    /// step left there is never read.
+    static SCRATCH: std::cell::RefCell<Option<Scratch>> = const { std::cell::RefCell::new(None) };
+}
+
+/// `f` with this thread's work buffers for `n` cells and `m` sub-steps (allocated only when
+/// the grid changes or on the first call).
+fn with_scratch<R>(n: usize, m: usize, fused: bool, f: impl FnOnce(&mut Scratch) -> R) -> R {
+    let kept = SCRATCH.with(|c| c.borrow_mut().take());
+    let mut scr = match kept {
+        Some(s) if s.fits(n, m, fused) => s,
+        _ if fused => Scratch::fused(n, m),
+        _ => Scratch::new(n, m),
+    };
+    let r = f(&mut scr);
+    SCRATCH.with(|c| *c.borrow_mut() = Some(scr));
+    r
 }
 
 /// One strip j over the m sub-steps from the state at t_n (`src`) into the state at
@@ -647,106 +675,118 @@ impl Law {
         };
         // What the state shift needs (time_domain.md §3.5 i): the strips' projection factors,
         // bulk ranges and patches, with this evaluation's constants.
-        let shift_data =
-            |g: Vec<f64>, r: Vec<f64>, ranges: Vec<[isize; 4]>, patches: Vec<[isize; 2]>| {
-                Sensitivity {
-                    g,
-                    r,
-                    ranges,
-                    patches,
-                    a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
-                    input: *fin,
-                    cells: n,
-                    l: sh.l,
-                    fup: 0.5 * dx * m as f64,
-                    mu,
-                    dmu,
-                    nxy,
-                    v,
-                }
-            };
+        let shift_data = |g: Vec<f64>,
+                          r: Vec<f64>,
+                          offs: Vec<usize>,
+                          ranges: Vec<[isize; 4]>,
+                          patches: Vec<[isize; 2]>| {
+            Sensitivity {
+                g,
+                r,
+                offs,
+                ranges,
+                patches,
+                a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                xs: xs.clone(),
+                input: *fin,
+                cells: n,
+                l: sh.l,
+                fup: 0.5 * dx * m as f64,
+                mu,
+                dmu,
+                nxy,
+                v,
+            }
+        };
         let mut sens = None;
         let sums: Vec<StripSums> = if form == FastsimForm::Fused {
             // The final patch of each strip written once, zeros around it (time_domain.md
-            // §3.5 i); the projection factors kept for the state shift if asked for.
-            let mut scr = Scratch::fused(n, m);
+            // §3.5 i); the projection factors kept for the state shift if asked for, the
+            // strips' patches one after the other (no zeros between them).
             let (mut tx, mut ty) = (Vec::with_capacity(n * ny), Vec::with_capacity(n * ny));
             let mut gv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
             let mut rv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
+            let mut offs = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
             let mut sums = Vec::with_capacity(ny);
-            for j in 0..ny {
-                let (su, r) = fused::strip_fused(&sh, j, src(j), &mut scr);
-                let [lo, hi, ..] = r;
-                if lo <= hi {
-                    let (lo, hi) = (lo as usize, hi as usize);
-                    let k = if m % 2 == 1 { 0 } else { 2 };
-                    tx.resize(j * n + lo, 0.0);
-                    ty.resize(j * n + lo, 0.0);
-                    tx.extend_from_slice(&scr.bufs[k][lo..=hi]);
-                    ty.extend_from_slice(&scr.bufs[k + 1][lo..=hi]);
+            with_scratch(n, m, true, |scr| {
+                for j in 0..ny {
+                    let (su, r) = fused::strip_fused(&sh, j, src(j), scr);
+                    let [lo, hi, ..] = r;
                     if sensitivity {
-                        gv.resize(j * n + lo, 0.0);
-                        gv.extend_from_slice(&scr.trial[0][lo..=hi]);
-                        rv.resize(j * n + lo, 0.0);
-                        rv.extend_from_slice(&scr.trial[1][lo..=hi]);
+                        offs.push(gv.len());
                     }
+                    if lo <= hi {
+                        let (lo, hi) = (lo as usize, hi as usize);
+                        let k = if m % 2 == 1 { 0 } else { 2 };
+                        tx.resize(j * n + lo, 0.0);
+                        ty.resize(j * n + lo, 0.0);
+                        tx.extend_from_slice(&scr.bufs[k][lo..=hi]);
+                        ty.extend_from_slice(&scr.bufs[k + 1][lo..=hi]);
+                        if sensitivity {
+                            gv.extend_from_slice(&scr.trial[0][lo..=hi]);
+                            rv.extend_from_slice(&scr.trial[1][lo..=hi]);
+                        }
+                    }
+                    tx.resize((j + 1) * n, 0.0);
+                    ty.resize((j + 1) * n, 0.0);
+                    if sensitivity {
+                        ranges.push(r);
+                        patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+                    }
+                    sums.push(su);
                 }
-                tx.resize((j + 1) * n, 0.0);
-                ty.resize((j + 1) * n, 0.0);
-                if sensitivity {
-                    gv.resize((j + 1) * n, 0.0);
-                    rv.resize((j + 1) * n, 0.0);
-                    ranges.push(r);
-                    patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
-                }
-                sums.push(su);
-            }
+            });
             st.tx = tx;
             st.ty = ty;
             if sensitivity {
-                sens = Some(shift_data(gv, rv, ranges, patches));
+                sens = Some(shift_data(gv, rv, offs, ranges, patches));
             }
             sums
         } else if form == FastsimForm::Flat && sensitivity && jacobian {
             // As below, with the projection factors and the patches kept for the state shift
             // (time_domain.md §3.5 i).
-            let mut scr = Scratch::new(n, m);
+            // g, r strip-major over the whole grid (offset of strip j: j n + lo_j).
             let mut gv = vec![0.0; n * ny];
             let mut rv = vec![0.0; n * ny];
+            let mut offs = Vec::with_capacity(ny);
             let mut ranges = Vec::with_capacity(ny);
             let mut patches = Vec::with_capacity(ny * (m + 1));
             let mut sums = Vec::with_capacity(ny);
-            for (j, (((tx, ty), g), r)) in st
-                .tx
-                .chunks_mut(n)
-                .zip(st.ty.chunks_mut(n))
-                .zip(gv.chunks_mut(n))
-                .zip(rv.chunks_mut(n))
-                .enumerate()
-            {
-                let gr = Some((g, r));
-                sums.push(strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, gr));
-                let (sm, so) = (&scr.steps[m], &scr.steps[m - 1]);
-                ranges.push([
-                    sm.lo,
-                    sm.hi,
-                    sm.lo.max(so.lo + 1).max(1),
-                    sm.hi.min(so.hi + 1),
-                ]);
-                patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
-            }
-            sens = Some(shift_data(gv, rv, ranges, patches));
+            with_scratch(n, m, false, |scr| {
+                for (j, (((tx, ty), g), r)) in st
+                    .tx
+                    .chunks_mut(n)
+                    .zip(st.ty.chunks_mut(n))
+                    .zip(gv.chunks_mut(n))
+                    .zip(rv.chunks_mut(n))
+                    .enumerate()
+                {
+                    let gr = Some((g, r));
+                    sums.push(strip::<true>(&sh, j, src(j), (tx, ty), scr, gr));
+                    let (sm, so) = (&scr.steps[m], &scr.steps[m - 1]);
+                    ranges.push([
+                        sm.lo,
+                        sm.hi,
+                        sm.lo.max(so.lo + 1).max(1),
+                        sm.hi.min(so.hi + 1),
+                    ]);
+                    offs.push(j * n + sm.lo.max(0) as usize);
+                    patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+                }
+            });
+            sens = Some(shift_data(gv, rv, offs, ranges, patches));
             sums
         } else if form == FastsimForm::Flat {
-            let mut scr = Scratch::new(n, m);
-            st.tx
-                .chunks_mut(n)
-                .zip(st.ty.chunks_mut(n))
-                .enumerate()
-                .map(|(j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), &mut scr, None))
-                .collect()
+            with_scratch(n, m, false, |scr| {
+                st.tx
+                    .chunks_mut(n)
+                    .zip(st.ty.chunks_mut(n))
+                    .enumerate()
+                    .map(|(j, (tx, ty))| strip::<true>(&sh, j, src(j), (tx, ty), scr, None))
+                    .collect()
+            })
         } else if form == FastsimForm::Merged {
             let mut scr = Scratch::new(n, m);
             st.tx
