@@ -228,6 +228,9 @@ struct Scratch {
     trial: [Vec<f64>; 2],
     /// The fused form's per-cell terms of the last sub-step (`fused::cell_terms`).
     cells: [Vec<f64>; 7],
+    /// n zeros, never written: the zeros around the final patches of the fused form's new
+    /// state are copied from here (a `memcpy`, not a loop of stores).
+    zeros: Vec<f64>,
 }
 
 impl Scratch {
@@ -237,6 +240,7 @@ impl Scratch {
             bufs: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             trial: [vec![0.0; n], vec![0.0; n]],
             cells: Default::default(),
+            zeros: vec![0.0; n],
         }
     }
 
@@ -251,7 +255,10 @@ impl Scratch {
     /// Whether the buffers fit a grid of `n` cells and `m` sub-steps (`fused`: with the fused
     /// form's).
     fn fits(&self, n: usize, m: usize, fused: bool) -> bool {
-        self.steps.len() == m + 1 && self.bufs[0].len() == n && (!fused || self.cells[0].len() == n)
+        self.steps.len() == m + 1
+            && self.bufs[0].len() == n
+            && self.zeros.len() == n
+            && (!fused || self.cells[0].len() == n)
     }
 }
 
@@ -720,8 +727,9 @@ impl Law {
                     if lo <= hi {
                         let (lo, hi) = (lo as usize, hi as usize);
                         let k = if m % 2 == 1 { 0 } else { 2 };
-                        tx.resize(j * n + lo, 0.0);
-                        ty.resize(j * n + lo, 0.0);
+                        let z = &scr.zeros[..j * n + lo - tx.len()];
+                        tx.extend_from_slice(z);
+                        ty.extend_from_slice(z);
                         tx.extend_from_slice(&scr.bufs[k][lo..=hi]);
                         ty.extend_from_slice(&scr.bufs[k + 1][lo..=hi]);
                         if sensitivity {
@@ -729,8 +737,9 @@ impl Law {
                             rv.extend_from_slice(&scr.trial[1][lo..=hi]);
                         }
                     }
-                    tx.resize((j + 1) * n, 0.0);
-                    ty.resize((j + 1) * n, 0.0);
+                    let z = &scr.zeros[..(j + 1) * n - tx.len()];
+                    tx.extend_from_slice(z);
+                    ty.extend_from_slice(z);
                     if sensitivity {
                         ranges.push(r);
                         patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
