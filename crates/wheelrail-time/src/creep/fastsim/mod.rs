@@ -337,7 +337,6 @@ pub struct Sensitivity {
 /// The shift of one cell (time_domain.md §3.5 i): δτ = u in stick (g < 0), else
 /// g(I − e eᵀ)u + τ·rad, e = τ/|τ|, with the radial factor `rad` of [`LoadTerm`];
 /// g e eᵀ = r τ τᵀ with r = g/(μp_z)² (|τ| = μp_z in slip; §3.5 j); selects, no branches.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn shift_cell(tx: f64, ty: f64, g: f64, r: f64, ux: f64, uy: f64, rad: f64) -> (f64, f64) {
     let eu = (tx * ux + ty * uy) * r;

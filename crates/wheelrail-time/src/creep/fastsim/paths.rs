@@ -228,9 +228,6 @@ struct Scratch {
     trial: [Vec<f64>; 2],
     /// The fused form's per-cell terms of the last sub-step (`fused::cell_terms`).
     cells: [Vec<f64>; 7],
-    /// n zeros, never written: the zeros around the final patches of the fused form's new
-    /// state are copied from here (a `memcpy`, not a loop of stores).
-    zeros: Vec<f64>,
 }
 
 impl Scratch {
@@ -240,7 +237,6 @@ impl Scratch {
             bufs: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             trial: [vec![0.0; n], vec![0.0; n]],
             cells: Default::default(),
-            zeros: vec![0.0; n],
         }
     }
 
@@ -255,10 +251,7 @@ impl Scratch {
     /// Whether the buffers fit a grid of `n` cells and `m` sub-steps (`fused`: with the fused
     /// form's).
     fn fits(&self, n: usize, m: usize, fused: bool) -> bool {
-        self.steps.len() == m + 1
-            && self.bufs[0].len() == n
-            && self.zeros.len() == n
-            && (!fused || self.cells[0].len() == n)
+        self.steps.len() == m + 1 && self.bufs[0].len() == n && (!fused || self.cells[0].len() == n)
     }
 }
 
@@ -618,7 +611,7 @@ impl Law {
             &grown
         };
         let (n, ny, dx) = (src_state.cells, src_state.ny, src_state.dx_m);
-        // `Fused` writes each cell of the new state once (below); the others fill zeros.
+        // `Fused` builds its new state below; the others fill these zeros.
         let zeros = if form == FastsimForm::Fused {
             0
         } else {
@@ -707,10 +700,11 @@ impl Law {
         };
         let mut sens = None;
         let sums: Vec<StripSums> = if form == FastsimForm::Fused {
-            // The final patch of each strip written once, zeros around it (time_domain.md
-            // §3.5 i); the projection factors kept for the state shift if asked for, the
+            // The final patch of each strip copied into a zeroed state (time_domain.md §3.5 i,
+            // sixth round: a zeroed allocation is cheaper than writing the zeros between the
+            // patches); the projection factors kept for the state shift if asked for, the
             // strips' patches one after the other (no zeros between them).
-            let (mut tx, mut ty) = (Vec::with_capacity(n * ny), Vec::with_capacity(n * ny));
+            let (mut tx, mut ty) = (vec![0.0; n * ny], vec![0.0; n * ny]);
             let mut gv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
             let mut rv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
             let mut offs = Vec::with_capacity(if sensitivity { ny } else { 0 });
@@ -727,19 +721,14 @@ impl Law {
                     if lo <= hi {
                         let (lo, hi) = (lo as usize, hi as usize);
                         let k = if m % 2 == 1 { 0 } else { 2 };
-                        let z = &scr.zeros[..j * n + lo - tx.len()];
-                        tx.extend_from_slice(z);
-                        ty.extend_from_slice(z);
-                        tx.extend_from_slice(&scr.bufs[k][lo..=hi]);
-                        ty.extend_from_slice(&scr.bufs[k + 1][lo..=hi]);
+                        let (a, b) = (j * n + lo, j * n + hi + 1);
+                        tx[a..b].copy_from_slice(&scr.bufs[k][lo..=hi]);
+                        ty[a..b].copy_from_slice(&scr.bufs[k + 1][lo..=hi]);
                         if sensitivity {
                             gv.extend_from_slice(&scr.trial[0][lo..=hi]);
                             rv.extend_from_slice(&scr.trial[1][lo..=hi]);
                         }
                     }
-                    let z = &scr.zeros[..(j + 1) * n - tx.len()];
-                    tx.extend_from_slice(z);
-                    ty.extend_from_slice(z);
                     if sensitivity {
                         ranges.push(r);
                         patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
