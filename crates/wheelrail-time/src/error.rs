@@ -69,7 +69,7 @@ pub enum Error {
         allowed: &'static str,
     },
     /// The rational fit of the rail receptance is not accurate enough.
-    #[error("rail receptance fit of {entry}: max relative error {error:e} over the band exceeds {tolerance:e}")]
+    #[error("rail receptance fit of {entry}: max relative error {error:e} over the band exceeds {tolerance:e} (a causal fit of hysteretic loss factors is ≈ 10 % off at best, time_domain.md §2.3: `--set support.damping=causal` is realised exactly)")]
     FitInaccurate {
         /// Which receptance entry.
         entry: &'static str,
