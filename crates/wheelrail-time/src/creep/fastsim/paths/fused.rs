@@ -10,41 +10,34 @@ use super::{strip_steps, sweep_strip, Scratch, Shared, StripStep, StripSums};
 /// The projection factor recorded for a cell in stick (a slipping cell records g ∈ [0, 1]).
 pub(in crate::creep) const STICK: f64 = -1.0;
 
-/// One cell of the last sub-step (time_domain.md §3.5 c, g, i, j, k): the branch-free
+/// One cell of the last sub-step (time_domain.md §3.5 c, g, i, j): the branch-free
 /// projection of the trial (ttx, tty) on the bound; returns τ, the recorded factor (g in
-/// slip, [`STICK`] in stick), r = g/(μp_z)² (slip; 0 in stick), so that the Jacobian's
-/// g e eᵀ = r τ τᵀ and the shift's projection need no division per cell, and the slip work
-/// τ·L(τ_trial − τ) = g(1 − g)(L1 ttx² + L2 tty²) (0 in stick). One square root and one
-/// division (§3.5 k): with s = |τ_trial|, inv = 1/(s μp_z) gives g = (μp_z)² inv = μp_z/s and
-/// r = inv = g/(μp_z)². A stick cell's τ is its trial bit for bit (the factor selected is 1).
+/// slip, [`STICK`] in stick) and r = g/(μp_z)² (slip; 0 in stick), so that the Jacobian's
+/// g e eᵀ = r τ τᵀ and the shift's projection need no division per cell.
 #[inline(always)]
-fn project_g(ttx: f64, tty: f64, bound: f64, l12: (f64, f64)) -> [f64; 5] {
+fn project_g(ttx: f64, tty: f64, bound: f64) -> (f64, f64, f64, f64) {
     let t2 = ttx * ttx + tty * tty;
     let b2 = bound * bound;
     let sl = t2 > b2;
-    // in slip s μp_z > (μp_z)² ≥ 0; the floor keeps a zero bound's 0·∞ out (g = 0 there)
-    let d = t2.sqrt() * bound;
-    let inv = 1.0
-        / if d > super::TINY_PA {
-            d
-        } else {
-            super::TINY_PA
-        };
-    let g = b2 * inv;
-    let f = if sl { g } else { 1.0 };
-    let w = g * (1.0 - g) * (l12.0 * (ttx * ttx) + l12.1 * (tty * tty));
-    [
-        ttx * f,
-        tty * f,
+    let s = if sl { t2 } else { b2 }.sqrt();
+    let s = if s > super::TINY_PA {
+        s
+    } else {
+        super::TINY_PA
+    };
+    let g = bound / s;
+    let r = g / if b2 > 1e-300 { b2 } else { 1e-300 };
+    (
+        ttx * g,
+        tty * g,
         if sl { g } else { STICK },
-        if sl { inv } else { 0.0 },
-        if sl { w } else { 0.0 },
-    ]
+        if sl { r } else { 0.0 },
+    )
 }
 
 /// The bulk of the last sub-step, cells whose upstream neighbour was in the patch:
-/// τ = P(τ_up − (s_x, a_y + b_y x)) into (fx, fy), the factors g, r into `gs`, `rs` and the
-/// slip work into `ws` (it vectorises).
+/// τ = P(τ_up − (s_x, a_y + b_y x)) into (fx, fy), the factors g, r into `gs`, `rs` (it
+/// vectorises).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn bulk(
@@ -55,23 +48,20 @@ fn bulk(
     fy: &mut [f64],
     gs: &mut [f64],
     rs: &mut [f64],
-    ws: &mut [f64],
     k: [f64; 5],
-    l12: (f64, f64),
 ) {
     let [sx, ay, by, c0, c2] = k;
     let n = xs.len();
     let (ux, uy, fx, fy) = (&ux[..n], &uy[..n], &mut fx[..n], &mut fy[..n]);
-    let (gs, rs, ws) = (&mut gs[..n], &mut rs[..n], &mut ws[..n]);
+    let (gs, rs) = (&mut gs[..n], &mut rs[..n]);
     for c in 0..n {
         let x = xs[c];
         let bound = (c0 - c2 * (x * x)).max(0.0);
-        let [px, py, g, r, w] = project_g(ux[c] - sx, uy[c] - (ay + by * x), bound, l12);
+        let (px, py, g, r) = project_g(ux[c] - sx, uy[c] - (ay + by * x), bound);
         fx[c] = px;
         fy[c] = py;
         gs[c] = g;
         rs[c] = r;
-        ws[c] = w;
     }
 }
 
@@ -149,16 +139,22 @@ fn dot4(u: &[f64], v: &[f64]) -> f64 {
 
 /// Per cell of the final patch (time_domain.md §3.5 i, j), from τ, g, r: the entries of the
 /// projection P_m, A′ = g − r τx², B′ = −r τx τy, C′ = g − r τy² (1, 0, 1 in stick), the slipping
-/// cells' τx, τy and the slip mark (0 in stick), into `out` (an element-wise loop: it
-/// vectorises four cells wide); the slip work `out[5]` is written by the projection
-/// ([`project_g`], time_domain.md §3.5 k).
+/// cells' τx, τy, the slip work (1/g − 1)(L1 τx² + L2 τy²) and the slip mark (0 in stick),
+/// into `out` (an element-wise loop: it vectorises four cells wide).
 #[inline(always)]
-fn cell_terms(fx: &[f64], fy: &[f64], gs: &[f64], rs: &[f64], out: &mut [Vec<f64>; 7]) {
+fn cell_terms(
+    fx: &[f64],
+    fy: &[f64],
+    gs: &[f64],
+    rs: &[f64],
+    l12: (f64, f64),
+    out: &mut [Vec<f64>; 7],
+) {
     let n = fx.len();
     let (fy, gs, rs) = (&fy[..n], &gs[..n], &rs[..n]);
-    let [oa, ob, oc, osx, osy, _, on] = out;
+    let [oa, ob, oc, osx, osy, ow, on] = out;
     let (oa, ob, oc) = (&mut oa[..n], &mut ob[..n], &mut oc[..n]);
-    let (osx, osy, on) = (&mut osx[..n], &mut osy[..n], &mut on[..n]);
+    let (osx, osy, ow, on) = (&mut osx[..n], &mut osy[..n], &mut ow[..n], &mut on[..n]);
     for c in 0..n {
         let (px, py, g, r) = (fx[c], fy[c], gs[c], rs[c]);
         let sl = g >= 0.0;
@@ -168,6 +164,13 @@ fn cell_terms(fx: &[f64], fy: &[f64], gs: &[f64], rs: &[f64], out: &mut [Vec<f64
         oc[c] = ge - r * (py * py);
         osx[c] = if sl { px } else { 0.0 };
         osy[c] = if sl { py } else { 0.0 };
+        let gg = if g > super::TINY_PA {
+            g
+        } else {
+            super::TINY_PA
+        };
+        let w = (1.0 / gg - 1.0) * (l12.0 * px * px + l12.1 * py * py);
+        ow[c] = if sl { w } else { 0.0 };
         on[c] = if sl { 1.0 } else { 0.0 };
     }
 }
@@ -229,33 +232,24 @@ fn last_substep<const JAC: bool>(
     let (l1n, l2n, l3n) = sh.l;
     let yn = sh.bn * eta;
     let (fx, fy) = dst;
-    let l12 = (l1n, l2n);
-    let lo_u = lo as usize;
-    // entry cells: the trial τ = −(a_j − x) w_new (weight F = a_j − x below); the slip work
-    // into `ws`, indexed from the patch's first cell
-    let entry = |c: isize,
-                 fx: &mut [f64],
-                 fy: &mut [f64],
-                 gs: &mut [f64],
-                 rs: &mut [f64],
-                 ws: &mut [f64]| {
+    // entry cells: the trial τ = −(a_j − x) w_new (weight F = a_j − x below)
+    let entry = |c: isize, fx: &mut [f64], fy: &mut [f64], gs: &mut [f64], rs: &mut [f64]| {
         let cu = c as usize;
         let x = xs[cu];
         let len = s.ajn - x;
         let bound = (s.c0 - s.c2 * (x * x)).max(0.0);
-        let [px, py, g, r, w] = project_g(-len * s.wxn, -len * (s.wy0n + s.wy1n * x), bound, l12);
+        let (px, py, g, r) = project_g(-len * s.wxn, -len * (s.wy0n + s.wy1n * x), bound);
         fx[cu] = px;
         fy[cu] = py;
         gs[cu] = g;
         rs[cu] = r;
-        ws[cu - lo_u] = w;
     };
     let u0 = lo.max(olo + 1).max(1);
     let u1 = hi.min(ohi + 1);
     // [u0, u1] (possibly empty): the bulk, weight Δx m/2
     let (u0, u1) = if u0 > u1 { (hi + 1, hi) } else { (u0, u1) };
     for c in (lo..u0).chain(u1 + 1..=hi) {
-        entry(c, fx, fy, gs, rs, &mut tmp[5]);
+        entry(c, fx, fy, gs, rs);
     }
     let (a, b) = (u0 as usize, (u1 + 1) as usize);
     if a < b {
@@ -270,15 +264,20 @@ fn last_substep<const JAC: bool>(
             &mut fy[a..b],
             &mut gs[a..b],
             &mut rs[a..b],
-            &mut tmp[5][a - lo_u..b - lo_u],
             [s.sx, ay, by, s.c0, s.c2],
-            l12,
         );
     }
     let (lo, hi) = (lo as usize, hi as usize);
     // per-cell terms over the final patch, then the sums as dot products (time_domain.md §3.5
     // j): each a single four-lane accumulator, which vectorises
-    cell_terms(&fx[lo..=hi], &fy[lo..=hi], &gs[lo..=hi], &rs[lo..=hi], tmp);
+    cell_terms(
+        &fx[lo..=hi],
+        &fy[lo..=hi],
+        &gs[lo..=hi],
+        &rs[lo..=hi],
+        (l1n, l2n),
+        tmp,
+    );
     let np = hi + 1 - lo;
     let (xp, fyp) = (&xs[lo..=hi], &fy[lo..=hi]);
     let sfx = sum4(&fx[lo..=hi]);
@@ -458,58 +457,4 @@ fn strip_fused_body(
     let u0 = s.lo.max(olo + 1).max(1);
     let u1 = s.hi.min(ohi + 1);
     (sums, [s.lo, s.hi, u0, u1])
-}
-
-#[cfg(test)]
-mod tests {
-    use super::{project_g, STICK};
-
-    /// A deterministic stream in [0, 1) (splitmix64).
-    fn stream(seed: u64) -> impl FnMut() -> f64 {
-        let mut s = seed;
-        move || {
-            s = s.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut z = s;
-            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
-
-    /// The one-division factors of [`project_g`] (time_domain.md §3.5 k) against the
-    /// two-division ones of §3.5 j, computed here from their definitions: g = μp_z/|τ_trial|,
-    /// r = g/(μp_z)², τ = g τ_trial and the slip work (1/g − 1)(L1 τx² + L2 τy²), to 1e-15
-    /// relative (the work relative to its scale g(L1 ttx² + L2 tty²)), on random cells in
-    /// slip; in stick τ is the trial bit for bit, g = STICK, r = 0, no work.
-    #[test]
-    fn one_division_factors_equal_the_two_division_ones() {
-        let mut u = stream(7);
-        let (mut nslip, mut nstick) = (0, 0);
-        for _ in 0..20000 {
-            let bound = 10f64.powf(3.0 + 6.0 * u());
-            let (ttx, tty) = (
-                bound * 1.5 * (2.0 * u() - 1.0),
-                bound * 1.5 * (2.0 * u() - 1.0),
-            );
-            let l12 = (1e-11 * (1.0 + u()), 1e-11 * (1.0 + u()));
-            let [px, py, g, r, w] = project_g(ttx, tty, bound, l12);
-            if ttx * ttx + tty * tty <= bound * bound {
-                nstick += 1;
-                assert_eq!((px.to_bits(), py.to_bits()), (ttx.to_bits(), tty.to_bits()));
-                assert_eq!((g, r, w), (STICK, 0.0, 0.0));
-                continue;
-            }
-            nslip += 1;
-            let g0 = bound / (ttx * ttx + tty * tty).sqrt();
-            let r0 = g0 / (bound * bound);
-            let (px0, py0) = (ttx * g0, tty * g0);
-            let w0 = (1.0 / g0 - 1.0) * (l12.0 * px0 * px0 + l12.1 * py0 * py0);
-            let scale = g0 * (l12.0 * ttx * ttx + l12.1 * tty * tty);
-            assert!((g - g0).abs() <= 1e-15 * g0, "g {g} {g0}");
-            assert!((r - r0).abs() <= 1e-15 * r0, "r {r} {r0}");
-            assert!((px - px0).abs() <= 1e-15 * bound && (py - py0).abs() <= 1e-15 * bound);
-            assert!((w - w0).abs() <= 1e-15 * scale, "w {w} {w0} {scale}");
-        }
-        assert!(nslip > 5000 && nstick > 5000, "{nslip} {nstick}");
-    }
 }
