@@ -6,6 +6,8 @@
 
 use wheelrail::params::*;
 use wheelrail::wheel::{ModalWheel, RigidWheelset};
+use wheelrail_time::creep::{FastsimForm, FASTSIM_FORM_NAMES};
+use wheelrail_time::pass::{FastsimIteration, FASTSIM_ITERATION_NAMES};
 
 /// The state a deck fills: the model plus the deck values that the model holds only in
 /// resolved form (both pad sets, both web-calibration numbers, the lag length).
@@ -116,6 +118,15 @@ pub struct TimeDeck {
     /// `[roughness]`: `corrugate` snaps a spectrum's sinusoids to the periodic section's
     /// wavenumbers 2πm/L (time_domain.md §5.1); false (default): as generated.
     pub roughness_periodic: bool,
+    /// FASTSIM elements along x on the centre strip at P0 (largest element length 2a0/nx,
+    /// time_domain.md §3.5 c).
+    pub fastsim_nx: usize,
+    /// FASTSIM strips across y (time_domain.md §3.5 c).
+    pub fastsim_ny: usize,
+    /// How a FASTSIM step is computed (time_domain.md §3.5 f–i).
+    pub fastsim_form: FastsimForm,
+    /// How a FASTSIM step's contact equations are iterated (time_domain.md §4.1).
+    pub fastsim_iteration: FastsimIteration,
 }
 
 impl TimeDeck {
@@ -156,6 +167,10 @@ impl TimeDeck {
             roughness_rotation_per_displacement_per_m: 0.327e-3 / 5e-6,
             roughness_fade_in_m: 0.25,
             roughness_periodic: false,
+            fastsim_nx: 50,
+            fastsim_ny: 50,
+            fastsim_form: FastsimForm::Flat,
+            fastsim_iteration: FastsimIteration::Chord,
         }
     }
 }
@@ -644,6 +659,22 @@ static PARAMS: &[Param] = &[
         doc: "write every n-th step to the history CSV",
         get: |st| Value::Int(st.time.record_every as i64),
         set: |st, v| st.time.record_every = match v { Value::Int(i) => *i as usize, _ => 1 } },
+    Param { key: "simulate.fastsim_nx", kind: Kind::Int { min: 2, max: 400 }, unit: "-",
+        doc: "FASTSIM (--model fastsim): elements along x on the centre strip at the static load; the largest element length is 2 a0 / nx (time_domain.md 3.5 c); cost ~ nx ny",
+        get: |st| Value::Int(st.time.fastsim_nx as i64),
+        set: |st, v| st.time.fastsim_nx = match v { Value::Int(i) => *i as usize, _ => 50 } },
+    Param { key: "simulate.fastsim_ny", kind: Kind::Int { min: 2, max: 400 }, unit: "-",
+        doc: "FASTSIM (--model fastsim): strips across y (time_domain.md 3.5 c)",
+        get: |st| Value::Int(st.time.fastsim_ny as i64),
+        set: |st, v| st.time.fastsim_ny = match v { Value::Int(i) => *i as usize, _ => 50 } },
+    Param { key: "simulate.fastsim_form", kind: Kind::Choice(FASTSIM_FORM_NAMES), unit: "-",
+        doc: "FASTSIM: how a step is computed (time_domain.md 3.5 f-i): flat (default), fused, strips (strips in parallel), buffered, substeps (the reference) give the same numbers to rounding and differ in speed; merged merges a step's sub-steps into one shift, an approximation (3.5 h); fused with simulate.fastsim_iteration = linearised is the fast single evaluation (4.1)",
+        get: |st| Value::Str(st.time.fastsim_form.name().into()),
+        set: |st, v| st.time.fastsim_form = FastsimForm::from_name(s(v)).unwrap_or_default() },
+    Param { key: "simulate.fastsim_iteration", kind: Kind::Choice(FASTSIM_ITERATION_NAMES), unit: "-",
+        doc: "FASTSIM: the contact equations of a step (time_domain.md 4.1 Single evaluation): chord iteration to the tolerance (default, ~2.5 law evaluations per step), linearised (one evaluation, the law linearised at the predictor; with fastsim_form flat or fused the state is shifted to the solution, 3.5 i: P, Q within ~4e-6 P0 of the reference), corrected (linearised, then one evaluation at the solution)",
+        get: |st| Value::Str(st.time.fastsim_iteration.name().into()),
+        set: |st, v| st.time.fastsim_iteration = FastsimIteration::from_name(s(v)).unwrap_or_default() },
     // ---- corrugation over many passes (issue 13, time_domain.md 8, 10.2): `wheelrail corrugate`
     Param { key: "corrugate.passes", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
         doc: "total wheel passes",

@@ -5,6 +5,7 @@
 //! checks that none is left out.
 
 mod deck_issue11;
+mod fastsim_deck;
 mod fe_deck;
 mod fit_cache;
 mod sweep;

@@ -82,6 +82,36 @@ pub enum FastsimIteration {
     Corrected,
 }
 
+/// The names [`FastsimIteration::from_name`] accepts (deck key
+/// `simulate.fastsim_iteration`), the default first.
+pub const FASTSIM_ITERATION_NAMES: &[&str] = &["chord", "linearised", "corrected"];
+
+impl FastsimIteration {
+    /// By name ([`FASTSIM_ITERATION_NAMES`]): `chord` (the default), `linearised`,
+    /// `corrected` (time_domain.md §4.1 "Single evaluation").
+    pub fn from_name(name: &str) -> Result<Self> {
+        match name {
+            "chord" => Ok(FastsimIteration::Chord),
+            "linearised" => Ok(FastsimIteration::Linearised),
+            "corrected" => Ok(FastsimIteration::Corrected),
+            _ => Err(Error::UnknownName {
+                what: "FASTSIM iteration",
+                name: name.to_string(),
+                allowed: "chord, linearised, corrected",
+            }),
+        }
+    }
+
+    /// The canonical name (one of [`FASTSIM_ITERATION_NAMES`]).
+    pub fn name(&self) -> &'static str {
+        match self {
+            FastsimIteration::Chord => "chord",
+            FastsimIteration::Linearised => "linearised",
+            FastsimIteration::Corrected => "corrected",
+        }
+    }
+}
+
 impl Default for PassOptions {
     fn default() -> Self {
         PassOptions {

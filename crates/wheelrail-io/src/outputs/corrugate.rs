@@ -141,9 +141,11 @@ pub fn prepare(deck: &Deck, model: &Model, model_name: &str, dir: &Path) -> Resu
         run_in_m: t.run_in_m,
         spectrum_every: t.spectrum_every as usize,
         pass: PassOptions {
-            law,
+            law: super::simulate::deck_law(law, &t),
             step_s: t.step_s,
             resolve_hz: t.resolve_hz,
+            fastsim_form: t.fastsim_form,
+            fastsim_iteration: t.fastsim_iteration,
             ..Default::default()
         },
         max_relative_update: t.max_relative_update,

@@ -25,7 +25,8 @@ use crate::{Deck, Error, Result};
 
 /// Names of the time-domain creep laws accepted by `simulate --model` (time_domain.md
 /// §3.5): full slip with spin (`high-spin` is the same law), saturated Kalker with the
-/// saturation-scaled lag (`low-spin` the same), transient FASTSIM 50 × 50.
+/// saturation-scaled lag (`low-spin` the same), transient FASTSIM (50 × 50 by default:
+/// `simulate.fastsim_nx`, `simulate.fastsim_ny`).
 pub const MODELS: &[&str] = &[
     "full-slip",
     "high-spin",
@@ -139,6 +140,18 @@ pub fn roughness_json(deck: &Deck, t: &TimeDeck) -> serde_json::Value {
     })
 }
 
+/// The law with the deck's FASTSIM grid `simulate.fastsim_nx` × `simulate.fastsim_ny`
+/// (time_domain.md §3.5 c); the other laws unchanged.
+pub fn deck_law(law: LawKind, t: &TimeDeck) -> LawKind {
+    match law {
+        LawKind::Fastsim { .. } => LawKind::Fastsim {
+            nx: t.fastsim_nx,
+            ny: t.fastsim_ny,
+        },
+        other => other,
+    }
+}
+
 /// The friction of the time domain (time_domain.md §3.5 d): `None` is the deck's constant
 /// `contact.friction`.
 pub fn friction(t: &TimeDeck) -> Option<Friction> {
@@ -160,12 +173,14 @@ pub fn roll_slip_json(
     let sim = prepare(deck, model, model_name, duration_s)?;
     let t = sim.time;
     let mut pass = PassOptions {
-        law: LawKind::from_name(model_name)?,
+        law: deck_law(LawKind::from_name(model_name)?, &t),
         friction: friction(&t),
         step_s: t.step_s,
         duration_s: t.duration_s,
         resolve_hz: t.resolve_hz,
         record_every: 1,
+        fastsim_form: t.fastsim_form,
+        fastsim_iteration: t.fastsim_iteration,
         ..Default::default()
     };
     pass.kick = None;
@@ -252,12 +267,14 @@ pub fn prepare(
     let fit = crate::fit_cache::rail_fit(model)?;
     let opts = PassOptions {
         fade_in_m,
-        law,
+        law: deck_law(law, &time),
         friction: friction(&time),
         step_s: time.step_s,
         duration_s: time.duration_s,
         resolve_hz: time.resolve_hz,
         record_every: time.record_every,
+        fastsim_form: time.fastsim_form,
+        fastsim_iteration: time.fastsim_iteration,
         ..Default::default()
     };
     let pass = Pass::new(model, &fit, rough, opts)?;
@@ -550,6 +567,9 @@ pub fn roll_slip_map(
             duration_s,
             resolve_hz: t.resolve_hz,
             record_every: 1,
+            // no effect on the full-slip law of the map; set for a caller that changes it
+            fastsim_form: t.fastsim_form,
+            fastsim_iteration: t.fastsim_iteration,
             ..Default::default()
         },
         kick: Kick {

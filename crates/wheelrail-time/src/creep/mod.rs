@@ -163,6 +163,43 @@ pub enum FastsimForm {
 /// The law names [`LawKind::from_name`] accepts.
 pub const NAMES: &str = "full-slip (high-spin), kalker-lag (low-spin), fastsim";
 
+/// The names [`FastsimForm::from_name`] accepts (deck key `simulate.fastsim_form`), the
+/// default first.
+pub const FASTSIM_FORM_NAMES: &[&str] =
+    &["flat", "fused", "strips", "buffered", "substeps", "merged"];
+
+impl FastsimForm {
+    /// By name ([`FASTSIM_FORM_NAMES`]): `flat` (the default), `fused`, `strips`,
+    /// `buffered`, `substeps`, `merged` (time_domain.md §3.5 c, f–i).
+    pub fn from_name(name: &str) -> Result<Self> {
+        match name {
+            "flat" => Ok(FastsimForm::Flat),
+            "fused" => Ok(FastsimForm::Fused),
+            "strips" => Ok(FastsimForm::Strips),
+            "buffered" => Ok(FastsimForm::Buffered),
+            "substeps" => Ok(FastsimForm::Substeps),
+            "merged" => Ok(FastsimForm::Merged),
+            _ => Err(Error::UnknownName {
+                what: "FASTSIM form",
+                name: name.to_string(),
+                allowed: "flat, fused, strips, buffered, substeps, merged",
+            }),
+        }
+    }
+
+    /// The canonical name (one of [`FASTSIM_FORM_NAMES`]).
+    pub fn name(&self) -> &'static str {
+        match self {
+            FastsimForm::Substeps => "substeps",
+            FastsimForm::Buffered => "buffered",
+            FastsimForm::Flat => "flat",
+            FastsimForm::Strips => "strips",
+            FastsimForm::Merged => "merged",
+            FastsimForm::Fused => "fused",
+        }
+    }
+}
+
 /// Inputs of one law evaluation at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CreepInput {
@@ -255,8 +292,12 @@ impl Law {
             }
             LawKind::Fastsim { nx, ny } if !(2..=400).contains(&nx) || !(2..=400).contains(&ny) => {
                 return Err(Error::InvalidParameter {
-                    name: "simulate.fastsim_nx/ny",
-                    value: nx.min(ny) as f64,
+                    name: if (2..=400).contains(&nx) {
+                        "simulate.fastsim_ny"
+                    } else {
+                        "simulate.fastsim_nx"
+                    },
+                    value: if (2..=400).contains(&nx) { ny } else { nx } as f64,
                     allowed: "2 … 400 elements each".into(),
                 })
             }
