@@ -13,6 +13,7 @@ mod contact_cli;
 mod corrugate_cli;
 mod deck_errors;
 mod exact_cli;
+mod fastsim_keys_cli;
 mod fe_cli;
 mod files_cli;
 mod issue11_cli;

@@ -238,7 +238,8 @@ fn grid_sweep_written_before_lists_resumes_with_its_fingerprint() {
     // tests/fixtures/grid_sweep_before_lists/ holds a grid sweep written with exactly these
     // arguments: first by the binary before lists existed (i11b at f1b36db; same chunks and
     // merged bytes), regenerated after the time-domain keys, the `[roughness]` keys and the
-    // section-FE keys (issue 14) and `roughness.periodic` joined the deck (the base deck, so the fingerprint, changed
+    // section-FE keys (issue 14), `roughness.periodic` and the four `simulate.fastsim_*` keys
+    // joined the deck (the base deck, so the fingerprint, changed
     // for a reason that is not the frequency axis; the chunk values moved by ≤ 1e-13
     // relative when the condensed 3 × 3 solve became explicit, coupling.md §2.8). That a grid
     // axis is written and fingerprinted as before lists is pinned independently by
@@ -273,7 +274,7 @@ fn grid_sweep_written_before_lists_resumes_with_its_fingerprint() {
     assert_eq!(s["cases_solved"], 0, "{s}");
     assert_eq!(std::fs::read(dir.join("sweep.json")).expect("m"), manifest);
     let v: serde_json::Value = serde_json::from_slice(&manifest).expect("json");
-    assert_eq!(v["fingerprint"], "fnv1a64:682feac852708309");
+    assert_eq!(v["fingerprint"], "fnv1a64:15abdfea9683f732");
     assert_eq!(std::fs::read(dir.join("sweep.csv")).expect("merged"), csv);
     let _ = std::fs::remove_dir_all(&dir);
 }
