@@ -142,9 +142,14 @@ fn the_grid_reaches_simulate_roll_slip_and_corrugate() {
         qy(&coarse),
         qy(&base)
     );
-    // ny alone too
+    // ny alone too (measured: steady Q_y 5.3e-5 relative)
     let a = with(&["simulate.fastsim_ny=20"], SIM);
-    assert!(qy(&json(&strs(&a))) != qy(&base), "ny = 20 is used");
+    let q20 = qy(&json(&strs(&a)));
+    assert!(
+        (q20 / qy(&base) - 1.0).abs() > 1e-6,
+        "ny = 20 is used: steady Q_y {q20} vs {}",
+        qy(&base)
+    );
 
     // roll–slip (time_domain.md §7): the steady state of the kick's pass uses the grid
     let rs = [

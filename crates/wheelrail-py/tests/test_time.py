@@ -89,3 +89,22 @@ def test_profile_roughness_is_read_relative_to_the_deck(tmp_path):
         assert "p.csv:3:7" in str(e) and "not finite" in str(e), str(e)
     else:
         raise AssertionError("a NaN in the profile was accepted")
+
+
+def test_simulate_takes_the_fastsim_iteration_key():
+    # docs/model/time_domain.md 4.1, 10.1: simulate.fastsim_iteration passes through
+    # ``set``: the single evaluation runs one law evaluation per step (the chord
+    # iteration about 2 on this pass) and its harmonic agrees with the default's
+    # (measured on the histories: <= 6.4e-8 P0; tolerance 1e-4 P0 = 5 N).
+    d = wheelrail.simulate("fastsim", 0.005)
+    s = wheelrail.simulate(
+        "fastsim",
+        0.005,
+        set={"simulate.fastsim_form": "fused", "simulate.fastsim_iteration": "linearised"},
+    )
+    assert s["deck"]["simulate"]["fastsim_iteration"] == "linearised"
+    assert d["deck"]["simulate"]["fastsim_iteration"] == "chord"
+    assert d["summary"]["mean_iterations"] > 1.5
+    assert s["summary"]["mean_iterations"] < 1.1
+    for k in ["p_n", "qx_n", "qy_n"]:
+        assert abs(s["harmonic"][k] - d["harmonic"][k]) < 5.0, k
