@@ -142,6 +142,12 @@ fn bad_input_exits_2_naming_the_key_and_writes_nothing() {
             vec!["--set", "ripple.wavelength_m=-1"],
             "ripple.wavelength_m",
         ),
+        // shorter than one ripple period λ/V = 1.8 ms: no whole period for the harmonic
+        // (time_domain.md §6); it used to exit 1 with a non-finite harmonic
+        (
+            vec!["--set", "simulate.duration_s=0.001"],
+            "simulate.duration_s",
+        ),
     ] {
         let mut a = args.clone();
         a.extend(["simulate", "--csv", &ps]);

@@ -422,6 +422,17 @@ impl Pass {
                 let ramp_steps =
                     ((r.ramp_periods * period - o.start_x_m / v) / h).max(0.0) as usize;
                 let avail = steps.saturating_sub(ramp_steps) / per;
+                if steps / per == 0 {
+                    // The harmonic at V/λ needs one whole period (time_domain.md §6).
+                    return Err(Error::InvalidParameter {
+                        name: "simulate.duration_s",
+                        value: o.duration_s,
+                        allowed: format!(
+                            "at least one ripple period λ/V = {period:.6e} s (the harmonic at V/λ \
+                             is taken over whole periods, time_domain.md §6)"
+                        ),
+                    });
+                }
                 let periods = (avail / 2).max(1).min(steps / per);
                 (h, Some((1.0 / period, periods, per)))
             }
