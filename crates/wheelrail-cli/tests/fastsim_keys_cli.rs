@@ -5,15 +5,10 @@
 //! shift (`fused` + `linearised`) is used (one evaluation per step) and agrees with the chord
 //! iteration within the documented deviation; the defaults give the former output bit for bit.
 
-use std::process::Command;
+use crate::common::{json, run, scratch};
 
-fn run(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-        .args(args)
-        .output()
-        .expect("run wheelrail")
-}
-
+/// Run `wheelrail args…`, require exit 0, and return its standard output (bytes, for
+/// bit-for-bit comparisons).
 fn ok(args: &[&str]) -> Vec<u8> {
     let out = run(args);
     assert!(
@@ -25,15 +20,8 @@ fn ok(args: &[&str]) -> Vec<u8> {
     out.stdout
 }
 
-fn json(args: &[&str]) -> serde_json::Value {
-    serde_json::from_slice(&ok(args)).expect("JSON")
-}
-
 fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelrail-fkeys-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("dir");
-    d
+    scratch("fkeys", name)
 }
 
 /// A short FASTSIM pass (500 steps of 10 µs over the reference ripple, 2.8 periods).

@@ -90,16 +90,19 @@ impl FastsimIteration {
     /// By name ([`FASTSIM_ITERATION_NAMES`]): `chord` (the default), `linearised`,
     /// `corrected` (time_domain.md §4.1 "Single evaluation").
     pub fn from_name(name: &str) -> Result<Self> {
-        match name {
-            "chord" => Ok(FastsimIteration::Chord),
-            "linearised" => Ok(FastsimIteration::Linearised),
-            "corrected" => Ok(FastsimIteration::Corrected),
-            _ => Err(Error::UnknownName {
-                what: "FASTSIM iteration",
-                name: name.to_string(),
-                allowed: "chord, linearised, corrected",
-            }),
-        }
+        // the names are those of [`FastsimIteration::name`]: one mapping
+        [
+            FastsimIteration::Chord,
+            FastsimIteration::Linearised,
+            FastsimIteration::Corrected,
+        ]
+        .into_iter()
+        .find(|i| i.name() == name)
+        .ok_or_else(|| Error::UnknownName {
+            what: "FASTSIM iteration",
+            name: name.to_string(),
+            allowed: "chord, linearised, corrected",
+        })
     }
 
     /// The canonical name (one of [`FASTSIM_ITERATION_NAMES`]).

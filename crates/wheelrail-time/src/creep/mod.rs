@@ -172,19 +172,22 @@ impl FastsimForm {
     /// By name ([`FASTSIM_FORM_NAMES`]): `flat` (the default), `fused`, `strips`,
     /// `buffered`, `substeps`, `merged` (time_domain.md §3.5 c, f–i).
     pub fn from_name(name: &str) -> Result<Self> {
-        match name {
-            "flat" => Ok(FastsimForm::Flat),
-            "fused" => Ok(FastsimForm::Fused),
-            "strips" => Ok(FastsimForm::Strips),
-            "buffered" => Ok(FastsimForm::Buffered),
-            "substeps" => Ok(FastsimForm::Substeps),
-            "merged" => Ok(FastsimForm::Merged),
-            _ => Err(Error::UnknownName {
-                what: "FASTSIM form",
-                name: name.to_string(),
-                allowed: "flat, fused, strips, buffered, substeps, merged",
-            }),
-        }
+        // the names are those of [`FastsimForm::name`]: one mapping
+        [
+            FastsimForm::Flat,
+            FastsimForm::Fused,
+            FastsimForm::Strips,
+            FastsimForm::Buffered,
+            FastsimForm::Substeps,
+            FastsimForm::Merged,
+        ]
+        .into_iter()
+        .find(|f| f.name() == name)
+        .ok_or_else(|| Error::UnknownName {
+            what: "FASTSIM form",
+            name: name.to_string(),
+            allowed: "flat, fused, strips, buffered, substeps, merged",
+        })
     }
 
     /// The canonical name (one of [`FASTSIM_FORM_NAMES`]).
