@@ -184,8 +184,22 @@ fn sweep_strip<const FLAT: bool>(
     );
 }
 
-/// Per sub-step k = 0 … m: the flexibilities at t_{k−1} and t_k, μ and p_z0 at t_k.
-type SubStep = ((f64, f64, f64), (f64, f64, f64), f64, f64);
+/// Per time t_k, k = 0 … m, what every strip shares (time_domain.md §3.5 c, m): the
+/// flexibilities, the creepages' w terms ξx/L1, ξy/L2, ξs/L3 (w_x = ξx/L1 − ξs y/L3,
+/// w_y = ξy/L2 + (ξs/L3) x), ξs, b, and the bound's μ p_z0 and μ p_z0/a². The same
+/// expressions as the strips computed before (the same bits): the "old" values of sub-step k
+/// are those of t_{k−1}, the flexibilities being a function of (a, b) at t_{k−1}.
+#[derive(Debug, Clone, Copy)]
+struct SubStep {
+    l: (f64, f64, f64),
+    wx0: f64,
+    wy0: f64,
+    wy1: f64,
+    xis: f64,
+    b: f64,
+    mp: f64,
+    c2: f64,
+}
 
 /// What every strip of one evaluation shares (time_domain.md §3.5 c, f).
 struct Shared<'a> {
@@ -372,29 +386,30 @@ fn strip_steps(sh: &Shared, j: usize, steps: &mut [StripStep]) -> f64 {
     let (lo0, hi0) = in_patch(n, dx, ins[0].semi_axes_m[0] * root);
     steps[0].lo = lo0;
     steps[0].hi = hi0;
+    // w_x at t_0 … t_m: the spin term ξs y/L3 is the strip's; t_{k−1}'s value is sub-step
+    // k's "old" one (the same expression and operands as before, so the same bits).
+    let wx = |p: &SubStep| p.wx0 - p.xis * (p.b * eta) / p.l.2;
+    let mut wxo = wx(&sh.subs[0]);
     for k in 1..=m {
-        let (old, new) = (&ins[k - 1], &ins[k]);
-        let ((l1o, l2o, l3o), (l1k, l2k, l3k), muk, pz0) = sh.subs[k];
-        let (xo, xk) = (old.xi, new.xi);
-        let (yo, yk) = (old.semi_axes_m[1] * eta, new.semi_axes_m[1] * eta);
-        let an = new.semi_axes_m[0];
+        let (po, pn) = (&sh.subs[k - 1], &sh.subs[k]);
+        let an = ins[k].semi_axes_m[0];
         let ajn = an * root;
-        let wxo = xo[0] / l1o - xo[2] * yo / l3o;
-        let wxn = xk[0] / l1k - xk[2] * yk / l3k;
+        let wxn = wx(pn);
         let (lo, hi) = in_patch(n, dx, ajn);
         steps[k] = StripStep {
             ajn,
             sx: 0.5 * dx * (wxo + wxn),
             wxn,
-            wy0o: xo[1] / l2o,
-            wy1o: xo[2] / l3o,
-            wy0n: xk[1] / l2k,
-            wy1n: xk[2] / l3k,
-            c0: muk * pz0 * (1.0 - eta * eta),
-            c2: muk * pz0 / (an * an),
+            wy0o: po.wy0,
+            wy1o: po.wy1,
+            wy0n: pn.wy0,
+            wy1n: pn.wy1,
+            c0: pn.mp * (1.0 - eta * eta),
+            c2: pn.c2,
             lo,
             hi,
         };
+        wxo = wxn;
     }
     eta
 }
@@ -628,18 +643,26 @@ impl Law {
         };
         let v = self.speed_m_s;
         let hs = h / m as f64;
-        let subs: Vec<SubStep> = (0..=m)
-            .map(|k| {
-                let old = &ins[k.saturating_sub(1)];
-                let new = &ins[k];
+        // Per t_k what the strips share (time_domain.md §3.5 c, m): computed once per
+        // evaluation, not per strip and sub-step.
+        let subs: Vec<SubStep> = ins
+            .iter()
+            .map(|new| {
                 let nxy = new.xi[0].hypot(new.xi[1]);
                 let (an, bn) = (new.semi_axes_m[0], new.semi_axes_m[1]);
-                (
-                    flexibilities(self, old.semi_axes_m[0], old.semi_axes_m[1]),
-                    flexibilities(self, an, bn),
-                    self.friction.mu(v * nxy).0,
-                    2.0 * new.load_n / (std::f64::consts::PI * an * bn),
-                )
+                let l = flexibilities(self, an, bn);
+                let muk = self.friction.mu(v * nxy).0;
+                let pz0 = 2.0 * new.load_n / (std::f64::consts::PI * an * bn);
+                SubStep {
+                    l,
+                    wx0: new.xi[0] / l.0,
+                    wy0: new.xi[1] / l.1,
+                    wy1: new.xi[2] / l.2,
+                    xis: new.xi[2],
+                    b: bn,
+                    mp: muk * pz0,
+                    c2: muk * pz0 / (an * an),
+                }
             })
             .collect();
         let fin = &ins[m];
@@ -661,7 +684,7 @@ impl Law {
             nxy,
             mu,
             dmu,
-            l: subs[m].1,
+            l: subs[m].l,
             bn: fin.semi_axes_m[1],
             p: fin.load_n,
             v,
