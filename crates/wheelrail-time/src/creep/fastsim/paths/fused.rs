@@ -35,6 +35,28 @@ fn project_g(ttx: f64, tty: f64, bound: f64) -> (f64, f64, f64, f64) {
     )
 }
 
+/// An entry cell c of the last sub-step (time_domain.md §3.5 c, i): the trial
+/// τ = −(a_j − x) w_new projected, τ into (fx, fy), the factors g, r into (gs, rs) (weight
+/// F = a_j − x in the Jacobian). A function, not a closure: the closure was not inlined, and
+/// out of line it was compiled without AVX2 (time_domain.md §3.5 m).
+#[inline(always)]
+fn entry(
+    s: &StripStep,
+    xs: &[f64],
+    c: usize,
+    (fx, fy): (&mut [f64], &mut [f64]),
+    (gs, rs): (&mut [f64], &mut [f64]),
+) {
+    let x = xs[c];
+    let len = s.ajn - x;
+    let bound = (s.c0 - s.c2 * (x * x)).max(0.0);
+    let (px, py, g, r) = project_g(-len * s.wxn, -len * (s.wy0n + s.wy1n * x), bound);
+    fx[c] = px;
+    fy[c] = py;
+    gs[c] = g;
+    rs[c] = r;
+}
+
 /// The bulk of the last sub-step, cells whose upstream neighbour was in the patch:
 /// τ = P(τ_up − (s_x, a_y + b_y x)) into (fx, fy), the factors g, r into `gs`, `rs` (it
 /// vectorises).
@@ -65,17 +87,20 @@ fn bulk(
     }
 }
 
-/// Σ over the cells of a range of `one(τx, τy, g, r, x)` in four lanes (cell c in lane c mod 4,
-/// the lanes added pairwise at the end), the form the compiler vectorises four cells wide
-/// with AVX2 (time_domain.md §3.5 i, j).
+/// Σ over the cells of a range of `one(k, τx, τy, g, r, x)` in four lanes (cell c in lane
+/// c mod 4, the lanes added pairwise at the end by [`lanes_total`]), the form the compiler
+/// vectorises four cells wide with AVX2 (time_domain.md §3.5 i, j, m) provided `one` has no
+/// selects (min, max, abs and arithmetic: §3.5 m).
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn lanes4<const Q: usize>(
+fn lanes4<const Q: usize, K: Copy>(
     xs: &[f64],
     fx: &[f64],
     fy: &[f64],
     gs: &[f64],
     rs: &[f64],
-    one: impl Fn(f64, f64, f64, f64, f64) -> [f64; Q],
+    k: K,
+    one: impl Fn(K, f64, f64, f64, f64, f64) -> [f64; Q],
 ) -> [f64; Q] {
     let n = xs.len();
     let (fx, fy, gs, rs) = (&fx[..n], &fy[..n], &gs[..n], &rs[..n]);
@@ -88,121 +113,85 @@ fn lanes4<const Q: usize>(
         .zip(rs.chunks_exact(4));
     for ((((x4, px4), py4), g4), r4) in chunks {
         for l in 0..4 {
-            let v = one(px4[l], py4[l], g4[l], r4[l], x4[l]);
+            let v = one(k, px4[l], py4[l], g4[l], r4[l], x4[l]);
             for q in 0..Q {
                 acc[q][l] += v[q];
             }
         }
     }
     for c in n / 4 * 4..n {
-        let v = one(fx[c], fy[c], gs[c], rs[c], xs[c]);
+        let v = one(k, fx[c], fy[c], gs[c], rs[c], xs[c]);
         for q in 0..Q {
             acc[q][0] += v[q];
         }
     }
+    lanes_total(&acc)
+}
+
+/// The lanes of each sum added pairwise, (l0 + l1) + (l2 + l3). Not inlined, on purpose: inlined,
+/// the compiler packed the Q sums' totals into registers across the sums and then the
+/// accumulators too (one register holding lane l of four sums: shuffles, half-width and
+/// scalar code); behind a call each sum's four lanes are stored together, and the loops of
+/// [`lanes4`] keep one register per sum (time_domain.md §3.5 m).
+#[inline(never)]
+fn lanes_total<const Q: usize>(acc: &[[f64; 4]; Q]) -> [f64; Q] {
     std::array::from_fn(|q| (acc[q][0] + acc[q][1]) + (acc[q][2] + acc[q][3]))
 }
 
-/// Σ u (four lanes, cell c in lane c mod 4, added pairwise at the end: one AVX2 register).
+/// The slip mark of a cell from its recorded factor g (g ∈ [0, 1] in slip, [`STICK`] = −1 in
+/// stick): min(g + 1, 1) is 1 in slip and 0 in stick, exactly, with no select; likewise |g|
+/// is g in slip and 1 in stick (time_domain.md §3.5 m).
 #[inline(always)]
-fn sum4(u: &[f64]) -> f64 {
-    let mut acc = [0.0f64; 4];
-    let chunks = u.chunks_exact(4);
-    let rest = chunks.remainder();
-    for u4 in chunks {
-        for l in 0..4 {
-            acc[l] += u4[l];
-        }
-    }
-    for v in rest {
-        acc[0] += v;
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3])
+fn slip_mark(g: f64) -> f64 {
+    (g + 1.0).min(1.0)
 }
 
-/// Σ u v (four lanes, as [`sum4`]).
+/// The terms of the forces, the slip work and the slip count of one cell of the final patch
+/// (time_domain.md §3.5 i, j, m): τx, τy, x τy, (1/g − 1)(L1 τx² + L2 τy²) (zero in stick, where
+/// |g| = 1 makes the factor 0), the slip mark. The same values as the selects of before.
 #[inline(always)]
-fn dot4(u: &[f64], v: &[f64]) -> f64 {
-    let n = u.len();
-    let v = &v[..n];
-    let mut acc = [0.0f64; 4];
-    for (u4, v4) in u.chunks_exact(4).zip(v.chunks_exact(4)) {
-        for l in 0..4 {
-            acc[l] += u4[l] * v4[l];
-        }
-    }
-    for c in n / 4 * 4..n {
-        acc[0] += u[c] * v[c];
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3])
+fn force_terms(l12: (f64, f64), px: f64, py: f64, g: f64, _r: f64, x: f64) -> [f64; 5] {
+    let gg = g.abs().max(super::TINY_PA);
+    let w = (1.0 / gg - 1.0) * (l12.0 * px * px + l12.1 * py * py);
+    [px, py, x * py, w, slip_mark(g)]
 }
 
-/// Per cell of the final patch (time_domain.md §3.5 i, j), from τ, g, r: the entries of the
-/// projection P_m, A′ = g − r τx², B′ = −r τx τy, C′ = g − r τy² (1, 0, 1 in stick), the slipping
-/// cells' τx, τy, the slip work (1/g − 1)(L1 τx² + L2 τy²) and the slip mark (0 in stick),
-/// into `out` (an element-wise loop: it vectorises four cells wide).
+/// The slipping cells' τx, τy, x τy (the slip mark times τ; for the Jacobian's load and
+/// falling-friction terms, §3.5 i).
 #[inline(always)]
-fn cell_terms(
-    fx: &[f64],
-    fy: &[f64],
-    gs: &[f64],
-    rs: &[f64],
-    l12: (f64, f64),
-    out: &mut [Vec<f64>; 7],
-) {
-    let n = fx.len();
-    let (fy, gs, rs) = (&fy[..n], &gs[..n], &rs[..n]);
-    let [oa, ob, oc, osx, osy, ow, on] = out;
-    let (oa, ob, oc) = (&mut oa[..n], &mut ob[..n], &mut oc[..n]);
-    let (osx, osy, ow, on) = (&mut osx[..n], &mut osy[..n], &mut ow[..n], &mut on[..n]);
-    for c in 0..n {
-        let (px, py, g, r) = (fx[c], fy[c], gs[c], rs[c]);
-        let sl = g >= 0.0;
-        let ge = if sl { g } else { 1.0 };
-        oa[c] = ge - r * (px * px);
-        ob[c] = -(r * (px * py));
-        oc[c] = ge - r * (py * py);
-        osx[c] = if sl { px } else { 0.0 };
-        osy[c] = if sl { py } else { 0.0 };
-        let gg = if g > super::TINY_PA {
-            g
-        } else {
-            super::TINY_PA
-        };
-        let w = (1.0 / gg - 1.0) * (l12.0 * px * px + l12.1 * py * py);
-        ow[c] = if sl { w } else { 0.0 };
-        on[c] = if sl { 1.0 } else { 0.0 };
-    }
+fn slip_terms(_k: (), px: f64, py: f64, g: f64, _r: f64, x: f64) -> [f64; 3] {
+    let sl = slip_mark(g);
+    let (sx, sy) = (sl * px, sl * py);
+    [sx, sy, x * sy]
 }
 
-/// The Jacobian moments over a range of the final patch with weight F = fa + fb x
-/// (time_domain.md §3.5 i): Σ A, Σ B, Σ C, Σ B x, Σ C x, Σ C x² of F·P_m (A = C = F, B = 0 in
-/// stick; A = F g(1 − e_x²), B = −F g e_x e_y, C = F g(1 − e_y²) in slip, e = τ/μp_z, i.e.
-/// A = F(g − r τx²), B = −F r τx τy, C = F(g − r τy²) with r = g/(μp_z)²: no division; §3.5
-/// j), and the slipping cells' Σ τx, Σ τy, Σ x τy (four lanes, branch-free).
-#[allow(clippy::too_many_arguments)]
+/// The bulk's Jacobian terms of one cell (time_domain.md §3.5 i, j, m), the weight Δx m/2 taken
+/// out: A′ = g − r τx², B′ = −r τx τy, C′ = g − r τy² (1, 0, 1 in stick: |g| = 1, r = 0), B′x,
+/// C′x, C′x² (as (C′x)x).
 #[inline(always)]
-fn jacobian_moments(
-    xs: &[f64],
-    fx: &[f64],
-    fy: &[f64],
-    gs: &[f64],
-    rs: &[f64],
-    fa: f64,
-    fb: f64,
-) -> [f64; 9] {
-    lanes4(xs, fx, fy, gs, rs, |px, py, g, r, x| {
-        let f = fa + fb * x;
-        let sl = g >= 0.0;
-        // stick: g → 1 and r = 0, so A = C = F, B = 0
-        let ge = if sl { g } else { 1.0 };
-        let fr = f * r;
-        let a = f * ge - fr * (px * px);
-        let b = -fr * (px * py);
-        let cc = f * ge - fr * (py * py);
-        let (sx, sy) = if sl { (px, py) } else { (0.0, 0.0) };
-        [a, b, cc, b * x, cc * x, cc * (x * x), sx, sy, x * sy]
-    })
+fn bulk_terms(_k: (), px: f64, py: f64, g: f64, r: f64, x: f64) -> [f64; 6] {
+    let ge = g.abs();
+    let a = ge - r * (px * px);
+    let b = -(r * (px * py));
+    let c = ge - r * (py * py);
+    [a, b, c, b * x, c * x, c * x * x]
+}
+
+/// The Jacobian moment terms of one entry cell with weight F = fa + fb x (time_domain.md
+/// §3.5 i, m): A, B, C, B x, C x, C x² of F·P_m (A = C = F, B = 0 in stick; A = F g(1 − e_x²),
+/// B = −F g e_x e_y, C = F g(1 − e_y²) in slip, e = τ/μp_z, i.e. A = F(g − r τx²),
+/// B = −F r τx τy, C = F(g − r τy²) with r = g/(μp_z)²: no division; §3.5 j); |g| for the
+/// select of before (the same value).
+#[inline(always)]
+fn entry_terms((fa, fb): (f64, f64), px: f64, py: f64, g: f64, r: f64, x: f64) -> [f64; 6] {
+    let f = fa + fb * x;
+    // stick: |g| = 1 and r = 0, so A = C = F, B = 0
+    let ge = g.abs();
+    let fr = f * r;
+    let a = f * ge - fr * (px * px);
+    let b = -fr * (px * py);
+    let cc = f * ge - fr * (py * py);
+    [a, b, cc, b * x, cc * x, cc * (x * x)]
 }
 
 /// The last sub-step of one strip with its sums (time_domain.md §3.5 i): from `src` (the
@@ -221,7 +210,9 @@ fn last_substep<const JAC: bool>(
     dst: (&mut [f64], &mut [f64]),
     gs: &mut [f64],
     rs: &mut [f64],
-    tmp: &mut [Vec<f64>; 7],
+    // the per-cell term buffers of §3.5 j, unused since §3.5 m (kept in the signature so that
+    // `strip_fused_body`, another branch's area, is unchanged)
+    _tmp: &mut [Vec<f64>; 7],
 ) -> StripSums {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
     let (lo, hi) = (s.lo, s.hi);
@@ -232,24 +223,12 @@ fn last_substep<const JAC: bool>(
     let (l1n, l2n, l3n) = sh.l;
     let yn = sh.bn * eta;
     let (fx, fy) = dst;
-    // entry cells: the trial τ = −(a_j − x) w_new (weight F = a_j − x below)
-    let entry = |c: isize, fx: &mut [f64], fy: &mut [f64], gs: &mut [f64], rs: &mut [f64]| {
-        let cu = c as usize;
-        let x = xs[cu];
-        let len = s.ajn - x;
-        let bound = (s.c0 - s.c2 * (x * x)).max(0.0);
-        let (px, py, g, r) = project_g(-len * s.wxn, -len * (s.wy0n + s.wy1n * x), bound);
-        fx[cu] = px;
-        fy[cu] = py;
-        gs[cu] = g;
-        rs[cu] = r;
-    };
     let u0 = lo.max(olo + 1).max(1);
     let u1 = hi.min(ohi + 1);
     // [u0, u1] (possibly empty): the bulk, weight Δx m/2
     let (u0, u1) = if u0 > u1 { (hi + 1, hi) } else { (u0, u1) };
     for c in (lo..u0).chain(u1 + 1..=hi) {
-        entry(c, fx, fy, gs, rs);
+        entry(s, xs, c as usize, (fx, fy), (gs, rs));
     }
     let (a, b) = (u0 as usize, (u1 + 1) as usize);
     if a < b {
@@ -268,79 +247,58 @@ fn last_substep<const JAC: bool>(
         );
     }
     let (lo, hi) = (lo as usize, hi as usize);
-    // per-cell terms over the final patch, then the sums as dot products (time_domain.md §3.5
-    // j): each a single four-lane accumulator, which vectorises
-    cell_terms(
-        &fx[lo..=hi],
-        &fy[lo..=hi],
-        &gs[lo..=hi],
-        &rs[lo..=hi],
-        (l1n, l2n),
-        tmp,
-    );
+    // the sums from τ, g, r with the terms inline (time_domain.md §3.5 m): one pass over the
+    // final patch (forces, slip work, slip count), and for the Jacobian one over the bulk and
+    // the few entry cells, and one over the patch for the slipping cells' τ (each sum four
+    // lanes, as the dot products of §3.5 j: the same bits but for the last three sums)
     let np = hi + 1 - lo;
-    let (xp, fyp) = (&xs[lo..=hi], &fy[lo..=hi]);
-    let sfx = sum4(&fx[lo..=hi]);
-    sums.q = [sfx, sum4(fyp), dot4(xp, fyp) - yn * sfx];
-    sums.slip_work = sum4(&tmp[5][..np]);
-    sums.slip_cells = sum4(&tmp[6][..np]) as usize;
+    let (xp, fxp, fyp) = (&xs[lo..=hi], &fx[lo..=hi], &fy[lo..=hi]);
+    let (gp, rp) = (&gs[lo..=hi], &rs[lo..=hi]);
+    let l12 = (l1n, l2n);
+    let [sfx, sfy, sxfy, work, nslip] = lanes4(xp, fxp, fyp, gp, rp, l12, force_terms);
+    sums.q = [sfx, sfy, sxfy - yn * sfx];
+    sums.slip_work = work;
+    sums.slip_cells = nslip as usize;
     sums.patch_cells = np;
     if JAC {
         // three ranges: leading entry cells (F = a_j − x), the bulk (F = Δx m/2), trailing
         // entry cells
         let fup = 0.5 * dx * m as f64;
-        let mut mo = [0.0; 9];
+        let mut mo = [0.0; 6];
         let (ba, bb) = (a.max(lo), b.max(a.max(lo)));
         for (r0, r1) in [(lo, ba), (bb, hi + 1)] {
             if r0 < r1 {
-                let v = jacobian_moments(
+                let v = lanes4(
                     &xs[r0..r1],
                     &fx[r0..r1],
                     &fy[r0..r1],
                     &gs[r0..r1],
                     &rs[r0..r1],
-                    s.ajn,
-                    -1.0,
+                    (s.ajn, -1.0),
+                    entry_terms,
                 );
-                for q in 0..9 {
+                for q in 0..6 {
                     mo[q] += v[q];
                 }
             }
         }
         if ba < bb {
-            let (t0, t1) = (ba - lo, bb - lo);
-            let xb = &xs[ba..bb];
-            let [ta, tb, tc, tsx, tsy, ..] = &*tmp;
-            let (ta, tb, tc) = (&ta[t0..t1], &tb[t0..t1], &tc[t0..t1]);
-            let cx2 = {
-                // Σ C′ x² as Σ (C′ x) x
-                let mut acc = [0.0f64; 4];
-                for (c4, x4) in tc.chunks_exact(4).zip(xb.chunks_exact(4)) {
-                    for l in 0..4 {
-                        acc[l] += c4[l] * x4[l] * x4[l];
-                    }
-                }
-                for c in tc.len() / 4 * 4..tc.len() {
-                    acc[0] += tc[c] * xb[c] * xb[c];
-                }
-                (acc[0] + acc[1]) + (acc[2] + acc[3])
-            };
-            let bulk = [
-                fup * sum4(ta),
-                fup * sum4(tb),
-                fup * sum4(tc),
-                fup * dot4(tb, xb),
-                fup * dot4(tc, xb),
-                fup * cx2,
-                sum4(&tsx[t0..t1]),
-                sum4(&tsy[t0..t1]),
-                dot4(xb, &tsy[t0..t1]),
-            ];
-            for q in 0..9 {
-                mo[q] += bulk[q];
+            let r = ba..bb;
+            let v = lanes4(
+                &xs[r.clone()],
+                &fx[r.clone()],
+                &fy[r.clone()],
+                &gs[r.clone()],
+                &rs[r],
+                (),
+                bulk_terms,
+            );
+            for q in 0..6 {
+                mo[q] += fup * v[q];
             }
         }
-        let [sa, sb, sc, sbx, scx, scx2, stx, sty, sxty] = mo;
+        let [sa, sb, sc, sbx, scx, scx2] = mo;
+        let [stx, sty, sxty] = lanes4(xp, fxp, fyp, gp, rp, (), slip_terms);
         let (il1, il2, il3) = (1.0 / l1n, 1.0 / l2n, 1.0 / l3n);
         let d = &mut sums.d_xi;
         d[0] = [-sa * il1, -sb * il2, (yn * sa - sbx) * il3];
