@@ -240,7 +240,9 @@ struct Scratch {
     steps: Vec<StripStep>,
     bufs: [Vec<f64>; 4],
     trial: [Vec<f64>; 2],
-    /// The fused form's per-cell terms of the last sub-step (`fused::cell_terms`).
+    /// The fused form's per-cell terms of the last sub-step (time_domain.md §3.5 j); unused
+    /// since §3.5 m, whose sums compute them inline (still handed on by `strip_fused_body`,
+    /// which this change leaves alone: to be removed with it).
     cells: [Vec<f64>; 7],
 }
 
