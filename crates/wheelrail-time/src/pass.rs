@@ -734,6 +734,7 @@ impl Pass {
         let p0 = self.contact.load_n;
         let tol = self.options.tolerance * p0;
         let end = (st.step + n).min(self.steps);
+        let first = st.step;
         // FASTSIM: chord iteration (the Jacobian of the first iteration of a step is reused,
         // time_domain.md §3.5 c); the other laws: Newton.
         let chord = matches!(self.options.law, LawKind::Fastsim { .. });
@@ -808,7 +809,12 @@ impl Pass {
             let pgeo = self.contact.geometric_power(&e.kin, e.p, e.u, e.v);
             // Commit.
             self.stepper.commit_at(&mut st.rail, f_n, f, &free);
-            st.law = e.state;
+            // the replaced state's arrays are reused by the next step (time_domain.md §3.5
+            // n) when this call made it (not a state handed in, which may have been changed)
+            let old = std::mem::replace(&mut st.law, e.state);
+            if k > first {
+                self.law.recycle(old);
+            }
             st.f_hist = [st.f_hist[1], st.f_hist[2], f];
             st.step += 1;
             // Energy (§4.3), trapezoid.

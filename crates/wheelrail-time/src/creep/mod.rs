@@ -410,6 +410,16 @@ impl Law {
         }
     }
 
+    /// Hand back `state`, a state this law returned that the caller has replaced by a later
+    /// one and not modified (a pass's state at t_n once step n + 1 is committed): its FASTSIM
+    /// arrays are reused by the next evaluation on the same grid (time_domain.md §3.5 n).
+    /// Other states are dropped.
+    pub(crate) fn recycle(&self, state: LawState) {
+        if let LawState::Fastsim(s) = state {
+            fastsim::recycle(s);
+        }
+    }
+
     pub(crate) fn evaluate_with(
         &self,
         state: &LawState,

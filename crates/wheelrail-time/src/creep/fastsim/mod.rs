@@ -312,7 +312,8 @@ impl Law {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sensitivity {
     /// Per cell of the final patches g, strip j's cell i ∈ [lo_j, hi_j] at `offs[j] + i − lo_j`
-    /// (the fused form: the patches one after the other, no zeros between them).
+    /// (strip-major over the grid, `offs[j]` = j n + lo_j; the other cells are not read and
+    /// hold any value: time_domain.md §3.5 n).
     g: Vec<f64>,
     /// Per cell r = g/(μp_z)² in slip, 0 in stick (time_domain.md §3.5 j), as `g`.
     r: Vec<f64>,
@@ -444,6 +445,20 @@ impl BulkShift {
             ty[c] += dty;
         }
     }
+}
+
+impl Drop for Sensitivity {
+    /// The arrays g, r are kept per thread for the next evaluation's sensitivity
+    /// (time_domain.md §3.5 n).
+    fn drop(&mut self) {
+        paths::spare::keep_factors(std::mem::take(&mut self.g), std::mem::take(&mut self.r));
+    }
+}
+
+/// Keep the arrays of `st`, a state this law returned and the caller has replaced by a
+/// later one, for the next evaluation on the same grid (time_domain.md §3.5 n).
+pub(super) fn recycle(st: FastsimState) {
+    paths::spare::keep_state(st);
 }
 
 impl Sensitivity {
@@ -669,6 +684,9 @@ impl Law {
 }
 
 mod paths;
+
+#[cfg(test)]
+use paths::spare;
 
 /// Run-time choice of the AVX2 compilations of the hot loops (time_domain.md §3.5 j).
 pub(super) mod simd {

@@ -277,6 +277,130 @@ fn with_scratch<R>(n: usize, m: usize, fused: bool, f: impl FnOnce(&mut Scratch)
     r
 }
 
+/// The arrays of replaced states and of dropped sensitivities, kept per thread for the next
+/// evaluation of the same grid (time_domain.md §3.5 n).
+pub(super) mod spare {
+    use std::cell::RefCell;
+
+    use super::super::{in_patch, FastsimState};
+
+    /// A replaced state's arrays and, per strip, the cells [a, b) that may be non-zero.
+    struct State {
+        tx: Vec<f64>,
+        ty: Vec<f64>,
+        n: usize,
+        dirty: Vec<[usize; 2]>,
+    }
+
+    thread_local! {
+        static STATE: RefCell<Option<State>> = const { RefCell::new(None) };
+        static FACTORS: RefCell<Option<(Vec<f64>, Vec<f64>)>> = const { RefCell::new(None) };
+    }
+
+    /// Keep the arrays of `st`, a state this law made (zero outside its patch at `st.last`:
+    /// the invariant of time_domain.md §3.5 f), for [`state`]. Per strip the cells that may
+    /// be non-zero are the patch at `st.last` and one cell either side (the law's final
+    /// patch is that of its last interpolated input, equal to `st.last` to an ulp).
+    pub(in crate::creep) fn keep_state(st: FastsimState) {
+        let (n, ny) = (st.cells, st.ny);
+        if st.tx.len() != n * ny || st.ty.len() != n * ny || n == 0 {
+            return;
+        }
+        let a = st.last.semi_axes_m[0];
+        let dirty: Vec<[usize; 2]> = (0..ny)
+            .map(|j| {
+                let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
+                let (lo, hi) = in_patch(n, st.dx_m, a * (1.0 - eta * eta).sqrt());
+                if lo > hi {
+                    [0, 0]
+                } else {
+                    [(lo - 1).max(0) as usize, ((hi + 2) as usize).min(n)]
+                }
+            })
+            .collect();
+        #[cfg(debug_assertions)]
+        for (j, d) in dirty.iter().enumerate() {
+            let row = j * n..(j + 1) * n;
+            for (i, (x, y)) in st.tx[row.clone()].iter().zip(&st.ty[row]).enumerate() {
+                debug_assert!(
+                    (d[0]..d[1]).contains(&i) || (*x == 0.0 && *y == 0.0),
+                    "FASTSIM state non-zero outside its patch: strip {j}, cell {i}"
+                );
+            }
+        }
+        let kept = State {
+            tx: st.tx,
+            ty: st.ty,
+            n,
+            dirty,
+        };
+        STATE.with(|c| *c.borrow_mut() = Some(kept));
+    }
+
+    /// Arrays for a state of `ny` strips of `n` cells: a kept state's (with its possibly
+    /// non-zero ranges per strip) if one of that grid is kept, else zeros (no ranges).
+    pub(super) fn state(n: usize, ny: usize) -> (Vec<f64>, Vec<f64>, Option<Vec<[usize; 2]>>) {
+        match STATE.with(|c| c.borrow_mut().take()) {
+            Some(s) if s.n == n && s.dirty.len() == ny => (s.tx, s.ty, Some(s.dirty)),
+            _ => (vec![0.0; n * ny], vec![0.0; n * ny], None),
+        }
+    }
+
+    /// Zero the cells [d0, d1) of a row outside the patch [lo, hi] (which is written).
+    #[inline]
+    pub(super) fn clear_outside(
+        tx: &mut [f64],
+        ty: &mut [f64],
+        d: [usize; 2],
+        lo: isize,
+        hi: isize,
+    ) {
+        let [d0, d1] = d;
+        let (lo, hi1) = if lo > hi {
+            (d1, d1)
+        } else {
+            (lo as usize, hi as usize + 1)
+        };
+        for r in [d0..lo.min(d1).max(d0), hi1.max(d0).min(d1)..d1] {
+            tx[r.clone()].fill(0.0);
+            ty[r].fill(0.0);
+        }
+    }
+
+    /// Keep a dropped sensitivity's arrays g, r for [`factors`].
+    pub(in crate::creep) fn keep_factors(g: Vec<f64>, r: Vec<f64>) {
+        // `try_with`: nothing is kept while the thread's locals are being destroyed
+        let _ = FACTORS.try_with(|c| *c.borrow_mut() = Some((g, r)));
+    }
+
+    /// Tests: drop what is kept (the next evaluation starts from zeroed arrays).
+    #[cfg(test)]
+    pub(in crate::creep) fn forget() {
+        STATE.with(|c| *c.borrow_mut() = None);
+        FACTORS.with(|c| *c.borrow_mut() = None);
+    }
+
+    /// Tests: fill the kept arrays g, r with NaN (a cell read before it is written shows).
+    #[cfg(test)]
+    pub(in crate::creep) fn poison_factors() {
+        FACTORS.with(|c| {
+            if let Some((g, r)) = c.borrow_mut().as_mut() {
+                g.fill(f64::NAN);
+                r.fill(f64::NAN);
+            }
+        });
+    }
+
+    /// Arrays g, r of `len` cells (a dropped sensitivity's if of that length, else zeros):
+    /// their values are never read before they are written.
+    pub(super) fn factors(len: usize) -> (Vec<f64>, Vec<f64>) {
+        match FACTORS.with(|c| c.borrow_mut().take()) {
+            Some((g, r)) if g.len() == len && r.len() == len => (g, r),
+            _ => (vec![0.0; len], vec![0.0; len]),
+        }
+    }
+}
+
 /// One strip j over the m sub-steps from the state at t_n (`src`) into the state at
 /// t_{n+1} (`dst`, zero on entry; only the final patch is written), with its sums
 /// (time_domain.md §3.5 c, f). Not inlined: a unit of parallel work, and a name for the
@@ -700,36 +824,34 @@ impl Law {
         };
         let mut sens = None;
         let sums: Vec<StripSums> = if form == FastsimForm::Fused {
-            // The final patch of each strip copied into a zeroed state (time_domain.md §3.5 i,
-            // sixth round: a zeroed allocation is cheaper than writing the zeros between the
-            // patches); the projection factors kept for the state shift if asked for, the
-            // strips' patches one after the other (no zeros between them).
-            let (mut tx, mut ty) = (vec![0.0; n * ny], vec![0.0; n * ny]);
-            let mut gv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
-            let mut rv = Vec::with_capacity(if sensitivity { n * ny } else { 0 });
+            // Each strip's last sub-step writes its final patch straight into the new
+            // state's row and g, r into the sensitivity's (time_domain.md §3.5 i, n: no copy);
+            // the arrays are those of a state the driver has replaced (zero outside that
+            // state's patches, which are cleared here where this one does not write) or
+            // zeroed; the sensitivity's need no clearing (only the final patches are read).
+            let (mut tx, mut ty, dirty) = spare::state(n, ny);
+            let (mut gv, mut rv) = if sensitivity {
+                spare::factors(n * ny)
+            } else {
+                (Vec::new(), Vec::new())
+            };
             let mut offs = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
             let mut sums = Vec::with_capacity(ny);
             with_scratch(n, m, true, |scr| {
-                for j in 0..ny {
-                    let (su, r) = fused::strip_fused(&sh, j, src(j), scr);
+                let rows = tx.chunks_mut(n).zip(ty.chunks_mut(n)).enumerate();
+                let mut grs = gv.chunks_mut(n).zip(rv.chunks_mut(n));
+                for (j, (txr, tyr)) in rows {
+                    let gr = grs.next();
+                    let (su, r) =
+                        fused::strip_fused(&sh, j, src(j), (&mut *txr, &mut *tyr), gr, scr);
                     let [lo, hi, ..] = r;
-                    if sensitivity {
-                        offs.push(gv.len());
-                    }
-                    if lo <= hi {
-                        let (lo, hi) = (lo as usize, hi as usize);
-                        let k = if m % 2 == 1 { 0 } else { 2 };
-                        let (a, b) = (j * n + lo, j * n + hi + 1);
-                        tx[a..b].copy_from_slice(&scr.bufs[k][lo..=hi]);
-                        ty[a..b].copy_from_slice(&scr.bufs[k + 1][lo..=hi]);
-                        if sensitivity {
-                            gv.extend_from_slice(&scr.trial[0][lo..=hi]);
-                            rv.extend_from_slice(&scr.trial[1][lo..=hi]);
-                        }
+                    if let Some(d) = &dirty {
+                        spare::clear_outside(txr, tyr, d[j], lo, hi);
                     }
                     if sensitivity {
+                        offs.push(j * n + lo.max(0) as usize);
                         ranges.push(r);
                         patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
                     }
@@ -745,9 +867,9 @@ impl Law {
         } else if form == FastsimForm::Flat && sensitivity && jacobian {
             // As below, with the projection factors and the patches kept for the state shift
             // (time_domain.md §3.5 i).
-            // g, r strip-major over the whole grid (offset of strip j: j n + lo_j).
-            let mut gv = vec![0.0; n * ny];
-            let mut rv = vec![0.0; n * ny];
+            // g, r strip-major over the whole grid (offset of strip j: j n + lo_j; only the
+            // final patches are written and read).
+            let (mut gv, mut rv) = spare::factors(n * ny);
             let mut offs = Vec::with_capacity(ny);
             let mut ranges = Vec::with_capacity(ny);
             let mut patches = Vec::with_capacity(ny * (m + 1));

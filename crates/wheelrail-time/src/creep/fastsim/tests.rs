@@ -342,3 +342,96 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
         );
     }
 }
+
+/// The arrays kept per thread (time_domain.md §3.5 n) change no bit: the sequence of the
+/// AVX2 test above (stick, partial and full slip, spin, falling friction, a growing patch, a
+/// loss of contact; Jacobian, sensitivity and shifted state, every third step without
+/// them) with every replaced state handed back (`Law::recycle`, its arrays reused by the next
+/// evaluation) and the kept g, r filled with NaN before they are reused, against the same
+/// sequence from zeroed arrays, bit for bit (`Fused` on 50 × 50, 7 × 9, 2 × 12 with m = 1,
+/// `Flat` on 50 × 50). A cell of a reused state not cleared, or a factor read before it is
+/// written, shows as a difference.
+#[test]
+fn reused_arrays_give_the_same_bits() {
+    let m = Model::reference();
+    let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
+    let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
+    for (nx, ny, mu, falling, form) in [
+        (50, 50, 0.3, false, FastsimForm::Fused),
+        (7, 9, 0.3, true, FastsimForm::Fused),
+        (2, 12, 1e3, false, FastsimForm::Fused),
+        (50, 50, 0.3, false, FastsimForm::Flat),
+    ] {
+        let friction = test_friction(mu, falling);
+        let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
+        law.fastsim_form = form;
+        let h = 1e-5;
+        let inp = |t: usize, d: f64| {
+            let s = t as f64;
+            let p = if (40..43).contains(&t) {
+                0.0
+            } else {
+                5e4 * (1.0 + 0.7 * (0.31 * s).sin()) + 30.0 * d
+            };
+            let r = (p / 5e4).cbrt();
+            CreepInput {
+                xi: [
+                    1.5e-3 * (0.17 * s).sin() + 1e-5 * d,
+                    -8e-4 + 1e-3 * (0.23 * s).cos() - 2e-5 * d,
+                    0.3 * (0.11 * s).sin() + 0.01 * d,
+                ],
+                load_n: p,
+                semi_axes_m: [a0 * r, b0 * r],
+            }
+        };
+        let run = |reuse: bool| {
+            super::spare::forget();
+            let (_, mut st) = law.steady(&inp(0, 0.0), h).unwrap();
+            let mut bits: Vec<u64> = vec![];
+            let mut kept = 0;
+            for t in 1..60 {
+                if !reuse {
+                    super::spare::forget();
+                }
+                let (o, s, sens) = if t % 3 == 0 {
+                    let (o, s) = law.evaluate(&st, &inp(t, 0.0), h, false).unwrap();
+                    (o, s, None)
+                } else {
+                    law.evaluate_with_sensitivity(&st, &inp(t, 0.0), h, true)
+                        .unwrap()
+                };
+                bits.extend(
+                    o.q.iter()
+                        .chain(o.d_xi.iter().flatten())
+                        .map(|v| v.to_bits()),
+                );
+                bits.extend(o.d_load.iter().map(|v| v.to_bits()));
+                bits.push(o.slip_power_w.to_bits());
+                bits.push(o.slip_fraction.to_bits());
+                let new = match &sens {
+                    Some(sens) => law.shift_state(s, sens, &inp(t, 1.0)),
+                    None => s,
+                };
+                drop(sens);
+                let old = std::mem::replace(&mut st, new);
+                if reuse {
+                    law.recycle(old);
+                    super::spare::poison_factors();
+                    kept += 1;
+                }
+                if let LawState::Fastsim(f) = &st {
+                    bits.extend(f.tx.iter().chain(&f.ty).map(|v| v.to_bits()));
+                }
+            }
+            (bits, kept)
+        };
+        let ((fresh, _), (reused, kept)) = (run(false), run(true));
+        assert_eq!(kept, 59);
+        assert_eq!(fresh.len(), reused.len());
+        let first = fresh.iter().zip(&reused).position(|(a, b)| a != b);
+        assert!(
+            first.is_none(),
+            "{form:?} nx {nx} ny {ny}: first difference at {first:?}"
+        );
+    }
+}

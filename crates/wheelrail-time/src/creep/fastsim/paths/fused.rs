@@ -367,10 +367,11 @@ fn last_substep<const JAC: bool>(
 }
 
 /// One strip j of the fused form from the state at t_n (`src`) (time_domain.md §3.5 c, g,
-/// i): sub-steps 1 … m − 1 as `Flat`, the last fused with the sums; the final patch is left
-/// in `scr.bufs[0..2]` (m odd) or `scr.bufs[2..4]` (m even) and the projection factors g, r
-/// in `scr.trial[0]`, `scr.trial[1]`, over the final patch `[steps[m].lo, steps[m].hi]`; returns the sums and
-/// [lo, hi, u0, u1], [u0, u1] the cells whose upstream neighbour was in the patch.
+/// i, n): sub-steps 1 … m − 1 as `Flat`, the last fused with the sums; the last sub-step
+/// writes the final patch `[steps[m].lo, steps[m].hi]` straight into the new state's row
+/// `dst` and the projection factors g, r into `gr` (the sensitivity's row) or, without it,
+/// into `scr.trial[0]`, `scr.trial[1]`; no other cell of `dst`, `gr` is written. Returns the
+/// sums and [lo, hi, u0, u1], [u0, u1] the cells whose upstream neighbour was in the patch.
 ///
 /// Dispatch (time_domain.md §3.5 j): the same source compiled twice, with AVX2 (four cells
 /// per instruction) where the processor has it and for the baseline target otherwise; no
@@ -381,14 +382,16 @@ pub(super) fn strip_fused(
     sh: &Shared,
     j: usize,
     src: (&[f64], &[f64]),
+    dst: (&mut [f64], &mut [f64]),
+    gr: Option<(&mut [f64], &mut [f64])>,
     scr: &mut Scratch,
 ) -> (StripSums, [isize; 4]) {
     #[cfg(target_arch = "x86_64")]
     if super::super::simd::avx2() {
         // SAFETY: the processor has AVX2 (checked at run time just above).
-        return unsafe { strip_fused_avx2(sh, j, src, scr) };
+        return unsafe { strip_fused_avx2(sh, j, src, dst, gr, scr) };
     }
-    strip_fused_body(sh, j, src, scr)
+    strip_fused_body(sh, j, src, dst, gr, scr)
 }
 
 /// [`strip_fused_body`] compiled with AVX2 (time_domain.md §3.5 j).
@@ -398,9 +401,11 @@ fn strip_fused_avx2(
     sh: &Shared,
     j: usize,
     src: (&[f64], &[f64]),
+    dst: (&mut [f64], &mut [f64]),
+    gr: Option<(&mut [f64], &mut [f64])>,
     scr: &mut Scratch,
 ) -> (StripSums, [isize; 4]) {
-    strip_fused_body(sh, j, src, scr)
+    strip_fused_body(sh, j, src, dst, gr, scr)
 }
 
 /// The body of [`strip_fused`], inlined into each of its two compilations.
@@ -409,6 +414,8 @@ fn strip_fused_body(
     sh: &Shared,
     j: usize,
     src: (&[f64], &[f64]),
+    dst: (&mut [f64], &mut [f64]),
+    gr: Option<(&mut [f64], &mut [f64])>,
     scr: &mut Scratch,
 ) -> (StripSums, [isize; 4]) {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
@@ -439,19 +446,24 @@ fn strip_fused_body(
         );
     }
     // … and the last one reads the pair of sub-step m − 1 (the state if m = 1) and writes
-    // the other: (b0, b1) if m is odd, (b2, b3) if even.
+    // the new state's row (time_domain.md §3.5 n: no copy).
     let (olo, ohi) = (steps[m - 1].lo, steps[m - 1].hi);
     let s = &steps[m];
-    let (srcl, dstl) = if m % 2 == 1 {
-        let srcl = if m == 1 { src } else { (&b2[..], &b3[..]) };
-        (srcl, (&mut b0[..], &mut b1[..]))
+    let srcl = if m == 1 {
+        src
+    } else if m % 2 == 0 {
+        (&b0[..], &b1[..])
     } else {
-        ((&b0[..], &b1[..]), (&mut b2[..], &mut b3[..]))
+        (&b2[..], &b3[..])
+    };
+    let (gs, rs) = match gr {
+        Some((g, r)) => (g, r),
+        None => (&mut gs[..], &mut tr[..]),
     };
     let sums = if sh.jacobian {
-        last_substep::<true>(sh, s, olo, ohi, eta, srcl, dstl, gs, tr, tmp)
+        last_substep::<true>(sh, s, olo, ohi, eta, srcl, dst, gs, rs, tmp)
     } else {
-        last_substep::<false>(sh, s, olo, ohi, eta, srcl, dstl, gs, tr, tmp)
+        last_substep::<false>(sh, s, olo, ohi, eta, srcl, dst, gs, rs, tmp)
     };
     // the bulk range [u0, u1] of the last sub-step (Jacobian weight Δx m/2), as last_substep
     let u0 = s.lo.max(olo + 1).max(1);
