@@ -282,7 +282,9 @@ fn with_scratch<R>(n: usize, m: usize, fused: bool, f: impl FnOnce(&mut Scratch)
 pub(super) mod spare {
     use std::cell::RefCell;
 
-    use super::super::{in_patch, FastsimState};
+    #[cfg(doc)]
+    use super::super::in_patch;
+    use super::super::FastsimState;
 
     /// A replaced state's arrays and, per strip, the cells [a, b) that may be non-zero.
     struct State {
@@ -299,23 +301,26 @@ pub(super) mod spare {
 
     /// Keep the arrays of `st`, a state this law made (zero outside its patch at `st.last`:
     /// the invariant of time_domain.md §3.5 f), for [`state`]. Per strip the cells that may
-    /// be non-zero are the patch at `st.last` and one cell either side (the law's final
-    /// patch is that of its last interpolated input, equal to `st.last` to an ulp).
+    /// be non-zero are the patch at `st.last` — [⌊c − r⌋ + 1, ⌈c + r⌉ − 1], c = cells/2 − ½,
+    /// r = a_j/Δx ([`in_patch`]) — and one cell either side (the law's final patch is that of
+    /// its last interpolated input, equal to `st.last` to an ulp, and r here is a_j/Δx to an
+    /// ulp: either moves a bound by at most one cell), taken wider still with truncation
+    /// for ⌊⌋, ⌈⌉ (checked in debug builds).
     pub(in crate::creep) fn keep_state(st: FastsimState) {
         let (n, ny) = (st.cells, st.ny);
         if st.tx.len() != n * ny || st.ty.len() != n * ny || n == 0 {
             return;
         }
-        let a = st.last.semi_axes_m[0];
+        let (c, ia) = (n as f64 / 2.0 - 0.5, st.last.semi_axes_m[0] / st.dx_m);
         let dirty: Vec<[usize; 2]> = (0..ny)
             .map(|j| {
                 let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
-                let (lo, hi) = in_patch(n, st.dx_m, a * (1.0 - eta * eta).sqrt());
-                if lo > hi {
-                    [0, 0]
-                } else {
-                    [(lo - 1).max(0) as usize, ((hi + 2) as usize).min(n)]
-                }
+                let r = ia * (1.0 - eta * eta).sqrt();
+                // trunc(v) ∈ [⌊v⌋, ⌊v⌋ + 1] and ⌈v⌉ ≤ trunc(v) + 1 for v > 0: d0 ≤ lo − 1,
+                // d1 ≥ hi + 2 (a NaN gives 0: the debug check below)
+                let d0 = ((c - r) as isize - 1).max(0) as usize;
+                let d1 = ((c + r) as isize + 2).clamp(0, n as isize) as usize;
+                [d0.min(d1), d1]
             })
             .collect();
         #[cfg(debug_assertions)]
