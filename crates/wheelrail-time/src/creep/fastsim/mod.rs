@@ -319,6 +319,9 @@ pub struct Sensitivity {
     r: Vec<f64>,
     /// Per strip, the index in `g`, `r` of the final patch's first cell.
     offs: Vec<usize>,
+    /// Per strip [lo, hi, b0, b1]: the final patch and the range of the cells whose material
+    /// path stayed in the patch at every t_k (before clamping to the patch; time_domain.md
+    /// §3.5 i, n).
     ranges: Vec<[isize; 4]>,
     /// Per strip, the patch [lo, hi] at t_k, k = 0 … m (strip-major), and a at t_k.
     patches: Vec<[isize; 2]>,
@@ -571,7 +574,7 @@ impl Law {
         for j in order {
             let r = &sens.ranges[j];
             let entry_at = |i: isize| entry(j, i);
-            let [lo, hi, _, _] = *r;
+            let [lo, hi, b0, b1] = *r;
             if lo > hi {
                 continue;
             }
@@ -581,14 +584,9 @@ impl Law {
             let root = (1.0 - eta * eta).sqrt();
             let patch = &sens.patches[j * (m + 1)..(j + 1) * (m + 1)];
             let inside = |k: usize, c: isize| c >= patch[k][0] && c <= patch[k][1];
-            // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k): F = Δx m/2,
-            // X = F x + G (the increments at the upstream positions x + (m − k)Δx).
-            let (mut b0, mut b1) = (lo, hi);
-            for (k, pk) in patch.iter().enumerate() {
-                let q = (m - k) as isize;
-                b0 = b0.max(pk[0] + q);
-                b1 = b1.min(pk[1] + q);
-            }
+            // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k, [b0, b1] from the
+            // evaluation): F = Δx m/2, X = F x + G (the increments at the upstream positions
+            // x + (m − k)Δx).
             let (p0, p1) = (b0.max(lo), b1.min(hi));
             let rim0 = 1.0 - eta * eta;
             let (lu, hu) = (lo as usize, hi as usize);

@@ -682,6 +682,25 @@ fn strip_sums(
     sums
 }
 
+/// The patches [lo, hi] of one strip at t_0 … t_m appended to `patches`, and the strip's
+/// entry of [`Sensitivity`]'s ranges: [lo, hi, b0, b1], the final patch and the range of the
+/// cells whose material path stayed in the patch at every t_k (c_k = i − (m − k) ∈ patch_k:
+/// b0 = max(lo, lo_k + m − k), b1 = min(hi, hi_k + m − k); time_domain.md §3.5 i, n), for the
+/// state shift. (In the shift this reduction was vectorised with emulated 64-bit compares;
+/// here it runs beside the appends, scalar.)
+fn record_patches(steps: &[StripStep], patches: &mut Vec<[isize; 2]>) -> [isize; 4] {
+    let m = steps.len() - 1;
+    let (lo, hi) = (steps[m].lo, steps[m].hi);
+    let (mut b0, mut b1) = (lo, hi);
+    for (k, s) in steps.iter().enumerate() {
+        patches.push([s.lo, s.hi]);
+        let q = (m - k) as isize;
+        b0 = b0.max(s.lo + q);
+        b1 = b1.min(s.hi + q);
+    }
+    [lo, hi, b0, b1]
+}
+
 /// The least strips per parallel task of [`FastsimForm::Strips`] (rayon's `with_min_len`; a
 /// task of ≥ 5 strips is ≳ 10 µs of work, well above rayon's cost of a task).
 const STRIPS_PER_TASK: usize = 5;
@@ -857,8 +876,7 @@ impl Law {
                     }
                     if sensitivity {
                         offs.push(j * n + lo.max(0) as usize);
-                        ranges.push(r);
-                        patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+                        ranges.push(record_patches(&scr.steps, &mut patches));
                     }
                     sums.push(su);
                 }
@@ -890,15 +908,9 @@ impl Law {
                 {
                     let gr = Some((g, r));
                     sums.push(strip::<true>(&sh, j, src(j), (tx, ty), scr, gr));
-                    let (sm, so) = (&scr.steps[m], &scr.steps[m - 1]);
-                    ranges.push([
-                        sm.lo,
-                        sm.hi,
-                        sm.lo.max(so.lo + 1).max(1),
-                        sm.hi.min(so.hi + 1),
-                    ]);
+                    let sm = &scr.steps[m];
                     offs.push(j * n + sm.lo.max(0) as usize);
-                    patches.extend(scr.steps.iter().map(|s| [s.lo, s.hi]));
+                    ranges.push(record_patches(&scr.steps, &mut patches));
                 }
             });
             sens = Some(shift_data(gv, rv, offs, ranges, patches));
