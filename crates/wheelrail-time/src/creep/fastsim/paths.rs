@@ -297,6 +297,8 @@ pub(super) mod spare {
     thread_local! {
         static STATE: RefCell<Option<State>> = const { RefCell::new(None) };
         static FACTORS: RefCell<Option<(Vec<f64>, Vec<f64>)>> = const { RefCell::new(None) };
+        /// √(1 − η_j²) of the strips of the last grid (its `ny`), for [`keep_state`].
+        static ROOTS: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
     }
 
     /// Keep the arrays of `st`, a state this law made (zero outside its patch at `st.last`:
@@ -312,17 +314,28 @@ pub(super) mod spare {
             return;
         }
         let (c, ia) = (n as f64 / 2.0 - 0.5, st.last.semi_axes_m[0] / st.dx_m);
-        let dirty: Vec<[usize; 2]> = (0..ny)
-            .map(|j| {
-                let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
-                let r = ia * (1.0 - eta * eta).sqrt();
-                // trunc(v) ∈ [⌊v⌋, ⌊v⌋ + 1] and ⌈v⌉ ≤ trunc(v) + 1 for v > 0: d0 ≤ lo − 1,
-                // d1 ≥ hi + 2 (a NaN gives 0: the debug check below)
-                let d0 = ((c - r) as isize - 1).max(0) as usize;
-                let d1 = ((c + r) as isize + 2).clamp(0, n as isize) as usize;
-                [d0.min(d1), d1]
-            })
-            .collect();
+        let dirty: Vec<[usize; 2]> = ROOTS.with(|roots| {
+            let mut roots = roots.borrow_mut();
+            if roots.len() != ny {
+                *roots = (0..ny)
+                    .map(|j| {
+                        let eta = -1.0 + (2.0 * j as f64 + 1.0) / ny as f64;
+                        (1.0 - eta * eta).sqrt()
+                    })
+                    .collect();
+            }
+            roots
+                .iter()
+                .map(|root| {
+                    let r = ia * root;
+                    // trunc(v) ∈ [⌊v⌋, ⌊v⌋ + 1] and ⌈v⌉ ≤ trunc(v) + 1 for v > 0: d0 ≤ lo − 1,
+                    // d1 ≥ hi + 2 (a NaN gives 0: the debug check below)
+                    let d0 = ((c - r) as isize - 1).max(0) as usize;
+                    let d1 = ((c + r) as isize + 2).clamp(0, n as isize) as usize;
+                    [d0.min(d1), d1]
+                })
+                .collect()
+        });
         #[cfg(debug_assertions)]
         for (j, d) in dirty.iter().enumerate() {
             let row = j * n..(j + 1) * n;
