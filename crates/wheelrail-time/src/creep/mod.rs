@@ -411,12 +411,14 @@ impl Law {
     }
 
     /// Hand back `state`, a state this law returned that the caller has replaced by a later
-    /// one and not modified (a pass's state at t_n once step n + 1 is committed): its FASTSIM
-    /// arrays are reused by the next evaluation on the same grid (time_domain.md §3.5 n).
-    /// Other states are dropped.
+    /// one and not modified (a pass's state at t_n once step n + 1 is committed): with the
+    /// `Fused` form its FASTSIM arrays are reused by the next evaluation on the same grid
+    /// (time_domain.md §3.5 n). Other states are dropped.
     pub(crate) fn recycle(&self, state: LawState) {
         if let LawState::Fastsim(s) = state {
-            fastsim::recycle(s);
+            if self.fastsim_form == FastsimForm::Fused {
+                fastsim::recycle(s);
+            }
         }
     }
 

@@ -835,7 +835,7 @@ impl Law {
             )
         };
         // What the state shift needs (time_domain.md §3.5 i): the strips' projection factors,
-        // bulk ranges and patches, with this evaluation's constants.
+        // bulk ranges and patches (the evaluation's cell centres are moved in at the end).
         let shift_data = |g: Vec<f64>,
                           r: Vec<f64>,
                           offs: Vec<usize>,
@@ -848,7 +848,7 @@ impl Law {
                 ranges,
                 patches,
                 a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
-                xs: xs.clone(),
+                xs: Vec::new(),
                 input: *fin,
                 cells: n,
                 l: sh.l,
@@ -859,7 +859,7 @@ impl Law {
                 v,
             }
         };
-        let mut sens = None;
+        let mut sens: Option<Sensitivity> = None;
         let sums: Vec<StripSums> = if form == FastsimForm::Fused {
             // Each strip's last sub-step writes its final patch straight into the new
             // state's row and g, r into the sensitivity's (time_domain.md §3.5 i, n: no copy);
@@ -986,6 +986,9 @@ impl Law {
         } else {
             0.0
         };
+        if let Some(sn) = sens.as_mut() {
+            sn.xs = xs;
+        }
         Ok((out, st, sens))
     }
 }

@@ -349,7 +349,8 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
 /// them) with every replaced state handed back (`Law::recycle`, its arrays reused by the next
 /// evaluation) and the kept g, r filled with NaN before they are reused, against the same
 /// sequence from zeroed arrays, bit for bit (`Fused` on 50 × 50, 7 × 9, 2 × 12 with m = 1,
-/// `Flat` on 50 × 50). A cell of a reused state not cleared, or a factor read before it is
+/// `Flat` on 50 × 50, whose states are not kept: its g, r only). A cell of a reused state not
+/// cleared, or a factor read before it is
 /// written, shows as a difference.
 #[test]
 fn reused_arrays_give_the_same_bits() {
