@@ -312,12 +312,16 @@ impl Law {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sensitivity {
     /// Per cell of the final patches g, strip j's cell i ∈ [lo_j, hi_j] at `offs[j] + i − lo_j`
-    /// (the fused form: the patches one after the other, no zeros between them).
+    /// (strip-major over the grid, `offs[j]` = j n + lo_j; the other cells are not read and
+    /// hold any value: time_domain.md §3.5 n).
     g: Vec<f64>,
     /// Per cell r = g/(μp_z)² in slip, 0 in stick (time_domain.md §3.5 j), as `g`.
     r: Vec<f64>,
     /// Per strip, the index in `g`, `r` of the final patch's first cell.
     offs: Vec<usize>,
+    /// Per strip [lo, hi, b0, b1]: the final patch and the range of the cells whose material
+    /// path stayed in the patch at every t_k (before clamping to the patch; time_domain.md
+    /// §3.5 i, n).
     ranges: Vec<[isize; 4]>,
     /// Per strip, the patch [lo, hi] at t_k, k = 0 … m (strip-major), and a at t_k.
     patches: Vec<[isize; 2]>,
@@ -446,6 +450,20 @@ impl BulkShift {
     }
 }
 
+impl Drop for Sensitivity {
+    /// The arrays g, r are kept per thread for the next evaluation's sensitivity
+    /// (time_domain.md §3.5 n).
+    fn drop(&mut self) {
+        paths::spare::keep_factors(std::mem::take(&mut self.g), std::mem::take(&mut self.r));
+    }
+}
+
+/// Keep the arrays of `st`, a state this law returned and the caller has replaced by a
+/// later one, for the next evaluation on the same grid (time_domain.md §3.5 n).
+pub(super) fn recycle(st: FastsimState) {
+    paths::spare::keep_state(st);
+}
+
 impl Sensitivity {
     /// g of cell k of the state (strip-major; 0 outside the final patch).
     #[cfg(test)]
@@ -556,7 +574,7 @@ impl Law {
         for j in order {
             let r = &sens.ranges[j];
             let entry_at = |i: isize| entry(j, i);
-            let [lo, hi, _, _] = *r;
+            let [lo, hi, b0, b1] = *r;
             if lo > hi {
                 continue;
             }
@@ -566,14 +584,9 @@ impl Law {
             let root = (1.0 - eta * eta).sqrt();
             let patch = &sens.patches[j * (m + 1)..(j + 1) * (m + 1)];
             let inside = |k: usize, c: isize| c >= patch[k][0] && c <= patch[k][1];
-            // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k): F = Δx m/2,
-            // X = F x + G (the increments at the upstream positions x + (m − k)Δx).
-            let (mut b0, mut b1) = (lo, hi);
-            for (k, pk) in patch.iter().enumerate() {
-                let q = (m - k) as isize;
-                b0 = b0.max(pk[0] + q);
-                b1 = b1.min(pk[1] + q);
-            }
+            // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k, [b0, b1] from the
+            // evaluation): F = Δx m/2, X = F x + G (the increments at the upstream positions
+            // x + (m − k)Δx).
             let (p0, p1) = (b0.max(lo), b1.min(hi));
             let rim0 = 1.0 - eta * eta;
             let (lu, hu) = (lo as usize, hi as usize);
@@ -669,6 +682,9 @@ impl Law {
 }
 
 mod paths;
+
+#[cfg(test)]
+use paths::spare;
 
 /// Run-time choice of the AVX2 compilations of the hot loops (time_domain.md §3.5 j).
 pub(super) mod simd {
