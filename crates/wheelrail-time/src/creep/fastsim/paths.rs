@@ -240,10 +240,6 @@ struct Scratch {
     steps: Vec<StripStep>,
     bufs: [Vec<f64>; 4],
     trial: [Vec<f64>; 2],
-    /// The fused form's per-cell terms of the last sub-step (time_domain.md §3.5 j); unused
-    /// since §3.5 m, whose sums compute them inline (still handed on by `strip_fused_body`,
-    /// which this change leaves alone: to be removed with it).
-    cells: [Vec<f64>; 7],
 }
 
 impl Scratch {
@@ -252,22 +248,12 @@ impl Scratch {
             steps: vec![StripStep::default(); m + 1],
             bufs: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             trial: [vec![0.0; n], vec![0.0; n]],
-            cells: Default::default(),
         }
     }
 
-    /// As [`Scratch::new`], with the fused form's per-cell buffers.
-    fn fused(n: usize, m: usize) -> Self {
-        Scratch {
-            cells: std::array::from_fn(|_| vec![0.0; n]),
-            ..Scratch::new(n, m)
-        }
-    }
-
-    /// Whether the buffers fit a grid of `n` cells and `m` sub-steps (`fused`: with the fused
-    /// form's).
-    fn fits(&self, n: usize, m: usize, fused: bool) -> bool {
-        self.steps.len() == m + 1 && self.bufs[0].len() == n && (!fused || self.cells[0].len() == n)
+    /// Whether the buffers fit a grid of `n` cells and `m` sub-steps.
+    fn fits(&self, n: usize, m: usize) -> bool {
+        self.steps.len() == m + 1 && self.bufs[0].len() == n
     }
 }
 
@@ -281,11 +267,10 @@ thread_local! {
 
 /// `f` with this thread's work buffers for `n` cells and `m` sub-steps (allocated only when
 /// the grid changes or on the first call).
-fn with_scratch<R>(n: usize, m: usize, fused: bool, f: impl FnOnce(&mut Scratch) -> R) -> R {
+fn with_scratch<R>(n: usize, m: usize, f: impl FnOnce(&mut Scratch) -> R) -> R {
     let kept = SCRATCH.with(|c| c.borrow_mut().take());
     let mut scr = match kept {
-        Some(s) if s.fits(n, m, fused) => s,
-        _ if fused => Scratch::fused(n, m),
+        Some(s) if s.fits(n, m) => s,
         _ => Scratch::new(n, m),
     };
     let r = f(&mut scr);
@@ -901,7 +886,7 @@ impl Law {
             let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
             let mut sums = Vec::with_capacity(ny);
-            with_scratch(n, m, true, |scr| {
+            with_scratch(n, m, |scr| {
                 let rows = tx.chunks_mut(n).zip(ty.chunks_mut(n)).enumerate();
                 let mut grs = gv.chunks_mut(n).zip(rv.chunks_mut(n));
                 for (j, (txr, tyr)) in rows {
@@ -935,7 +920,7 @@ impl Law {
             let mut ranges = Vec::with_capacity(ny);
             let mut patches = Vec::with_capacity(ny * (m + 1));
             let mut sums = Vec::with_capacity(ny);
-            with_scratch(n, m, false, |scr| {
+            with_scratch(n, m, |scr| {
                 for (j, (((tx, ty), g), r)) in st
                     .tx
                     .chunks_mut(n)
@@ -954,7 +939,7 @@ impl Law {
             sens = Some(shift_data(gv, rv, offs, ranges, patches));
             sums
         } else if form == FastsimForm::Flat {
-            with_scratch(n, m, false, |scr| {
+            with_scratch(n, m, |scr| {
                 st.tx
                     .chunks_mut(n)
                     .zip(st.ty.chunks_mut(n))

@@ -210,9 +210,6 @@ fn last_substep<const JAC: bool>(
     dst: (&mut [f64], &mut [f64]),
     gs: &mut [f64],
     rs: &mut [f64],
-    // the per-cell term buffers of §3.5 j, unused since §3.5 m (kept in the signature so that
-    // `strip_fused_body`, another branch's area, is unchanged)
-    _tmp: &mut [Vec<f64>; 7],
 ) -> StripSums {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
     let (lo, hi) = (s.lo, s.hi);
@@ -381,7 +378,6 @@ fn strip_fused_body(
     let steps = &scr.steps;
     let [b0, b1, b2, b3] = &mut scr.bufs;
     let [gs, tr] = &mut scr.trial;
-    let tmp = &mut scr.cells;
     // Sub-steps 1 … m − 1 ping-pong between (b2, b3) and (b0, b1) starting from `src` …
     for k in 1..m {
         let (olo, ohi) = (steps[k - 1].lo, steps[k - 1].hi);
@@ -419,9 +415,9 @@ fn strip_fused_body(
         None => (&mut gs[..], &mut tr[..]),
     };
     let sums = if sh.jacobian {
-        last_substep::<true>(sh, s, olo, ohi, eta, srcl, dst, gs, rs, tmp)
+        last_substep::<true>(sh, s, olo, ohi, eta, srcl, dst, gs, rs)
     } else {
-        last_substep::<false>(sh, s, olo, ohi, eta, srcl, dst, gs, rs, tmp)
+        last_substep::<false>(sh, s, olo, ohi, eta, srcl, dst, gs, rs)
     };
     // the bulk range [u0, u1] of the last sub-step (Jacobian weight Δx m/2), as last_substep
     let u0 = s.lo.max(olo + 1).max(1);
