@@ -1,6 +1,6 @@
 //! The material-path forms of FASTSIM against the sub-step reference (time_domain.md §3.5 f).
 
-use super::super::{CreepInput, FastsimForm, Friction, Law, LawKind, LawState};
+use super::super::{CreepInput, FastsimForm, Friction, Law, LawKind, LawState, Sensitivity};
 use wheelrail::contact::low_spin::LowSpinLaw;
 use wheelrail::geometry::SteadyGeometry;
 use wheelrail::Model;
@@ -16,6 +16,56 @@ fn test_friction(mu: f64, falling: bool) -> Friction {
     } else {
         Friction::Constant(mu)
     }
+}
+
+/// Step t of the 60-step input history of the bit-for-bit tests below (stick, partial and
+/// full slip, spin, a growing patch, a loss of contact at t = 40 … 42), moved by d (the
+/// input a state is shifted to); (a0, b0) the semi-axes at 5e4 N.
+fn bit_history_input(t: usize, d: f64, (a0, b0): (f64, f64)) -> CreepInput {
+    let s = t as f64;
+    let p = if (40..43).contains(&t) {
+        0.0
+    } else {
+        5e4 * (1.0 + 0.7 * (0.31 * s).sin()) + 30.0 * d
+    };
+    let r = (p / 5e4).cbrt();
+    CreepInput {
+        xi: [
+            1.5e-3 * (0.17 * s).sin() + 1e-5 * d,
+            -8e-4 + 1e-3 * (0.23 * s).cos() - 2e-5 * d,
+            0.3 * (0.11 * s).sin() + 0.01 * d,
+        ],
+        load_n: p,
+        semi_axes_m: [a0 * r, b0 * r],
+    }
+}
+
+/// Step t of the bit-for-bit tests: the evaluation with the sensitivity and Jacobian (the
+/// single evaluation), every third step without either (the chord iteration's later
+/// evaluations); its outputs' bits appended to `bits`; the new state and the sensitivity.
+fn bit_step(
+    law: &Law,
+    st: &LawState,
+    input: &CreepInput,
+    t: usize,
+    h: f64,
+    bits: &mut Vec<u64>,
+) -> (LawState, Option<Sensitivity>) {
+    let (o, s, sens) = if t % 3 == 0 {
+        let (o, s) = law.evaluate(st, input, h, false).unwrap();
+        (o, s, None)
+    } else {
+        law.evaluate_with_sensitivity(st, input, h, true).unwrap()
+    };
+    bits.extend(
+        o.q.iter()
+            .chain(o.d_xi.iter().flatten())
+            .map(|v| v.to_bits()),
+    );
+    bits.extend(o.d_load.iter().map(|v| v.to_bits()));
+    bits.push(o.slip_power_w.to_bits());
+    bits.push(o.slip_fraction.to_bits());
+    (s, sens)
 }
 
 /// Largest difference of two slices relative to the largest entry of `b`.
@@ -282,46 +332,13 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
         let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
         law.fastsim_form = form;
         let h = 1e-5;
-        let inp = |t: usize, d: f64| {
-            let s = t as f64;
-            let p = if (40..43).contains(&t) {
-                0.0
-            } else {
-                5e4 * (1.0 + 0.7 * (0.31 * s).sin()) + 30.0 * d
-            };
-            let r = (p / 5e4).cbrt();
-            CreepInput {
-                xi: [
-                    1.5e-3 * (0.17 * s).sin() + 1e-5 * d,
-                    -8e-4 + 1e-3 * (0.23 * s).cos() - 2e-5 * d,
-                    0.3 * (0.11 * s).sin() + 0.01 * d,
-                ],
-                load_n: p,
-                semi_axes_m: [a0 * r, b0 * r],
-            }
-        };
+        let inp = |t: usize, d: f64| bit_history_input(t, d, (a0, b0));
         let run = |baseline: bool| {
             super::simd::BASELINE.with(|b| b.set(baseline));
             let (_, mut st) = law.steady(&inp(0, 0.0), h).unwrap();
             let mut bits: Vec<u64> = vec![];
             for t in 1..60 {
-                // with the sensitivity and Jacobian (the single evaluation), and every third
-                // step without either (the chord iteration's later evaluations)
-                let (o, s, sens) = if t % 3 == 0 {
-                    let (o, s) = law.evaluate(&st, &inp(t, 0.0), h, false).unwrap();
-                    (o, s, None)
-                } else {
-                    law.evaluate_with_sensitivity(&st, &inp(t, 0.0), h, true)
-                        .unwrap()
-                };
-                bits.extend(
-                    o.q.iter()
-                        .chain(o.d_xi.iter().flatten())
-                        .map(|v| v.to_bits()),
-                );
-                bits.extend(o.d_load.iter().map(|v| v.to_bits()));
-                bits.push(o.slip_power_w.to_bits());
-                bits.push(o.slip_fraction.to_bits());
+                let (s, sens) = bit_step(&law, &st, &inp(t, 0.0), t, h, &mut bits);
                 st = match sens {
                     Some(sens) => law.shift_state(s, &sens, &inp(t, 1.0)),
                     None => s,
@@ -367,24 +384,7 @@ fn reused_arrays_give_the_same_bits() {
         let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
         law.fastsim_form = form;
         let h = 1e-5;
-        let inp = |t: usize, d: f64| {
-            let s = t as f64;
-            let p = if (40..43).contains(&t) {
-                0.0
-            } else {
-                5e4 * (1.0 + 0.7 * (0.31 * s).sin()) + 30.0 * d
-            };
-            let r = (p / 5e4).cbrt();
-            CreepInput {
-                xi: [
-                    1.5e-3 * (0.17 * s).sin() + 1e-5 * d,
-                    -8e-4 + 1e-3 * (0.23 * s).cos() - 2e-5 * d,
-                    0.3 * (0.11 * s).sin() + 0.01 * d,
-                ],
-                load_n: p,
-                semi_axes_m: [a0 * r, b0 * r],
-            }
-        };
+        let inp = |t: usize, d: f64| bit_history_input(t, d, (a0, b0));
         let run = |reuse: bool| {
             super::spare::forget();
             let (_, mut st) = law.steady(&inp(0, 0.0), h).unwrap();
@@ -394,21 +394,7 @@ fn reused_arrays_give_the_same_bits() {
                 if !reuse {
                     super::spare::forget();
                 }
-                let (o, s, sens) = if t % 3 == 0 {
-                    let (o, s) = law.evaluate(&st, &inp(t, 0.0), h, false).unwrap();
-                    (o, s, None)
-                } else {
-                    law.evaluate_with_sensitivity(&st, &inp(t, 0.0), h, true)
-                        .unwrap()
-                };
-                bits.extend(
-                    o.q.iter()
-                        .chain(o.d_xi.iter().flatten())
-                        .map(|v| v.to_bits()),
-                );
-                bits.extend(o.d_load.iter().map(|v| v.to_bits()));
-                bits.push(o.slip_power_w.to_bits());
-                bits.push(o.slip_fraction.to_bits());
+                let (s, sens) = bit_step(&law, &st, &inp(t, 0.0), t, h, &mut bits);
                 let new = match &sens {
                     Some(sens) => law.shift_state(s, sens, &inp(t, 1.0)),
                     None => s,
