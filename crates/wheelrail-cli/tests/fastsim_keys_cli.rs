@@ -5,20 +5,7 @@
 //! shift (`fused` + `linearised`) is used (one evaluation per step) and agrees with the chord
 //! iteration within the documented deviation; the defaults give the former output bit for bit.
 
-use crate::common::{json, run, scratch};
-
-/// Run `wheelrail args…`, require exit 0, and return its standard output (bytes, for
-/// bit-for-bit comparisons).
-fn ok(args: &[&str]) -> Vec<u8> {
-    let out = run(args);
-    assert!(
-        out.status.success(),
-        "{:?}: {}",
-        args,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
-}
+use crate::common::{json, ok, run, scratch};
 
 fn tmp(name: &str) -> std::path::PathBuf {
     scratch("fkeys", name)

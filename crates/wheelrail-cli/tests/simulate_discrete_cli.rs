@@ -2,25 +2,7 @@
 //! run as the real binary: the discrete track is used (not silently the continuous one), and
 //! bad input exits 2.
 
-use std::process::Command;
-
-fn run(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-        .args(args)
-        .output()
-        .expect("run wheelrail")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = run(args);
-    assert!(
-        out.status.success(),
-        "{:?}: {}",
-        args,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON")
-}
+use crate::common::{json, run};
 
 #[test]
 fn simulate_uses_the_discrete_track() {

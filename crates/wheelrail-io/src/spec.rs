@@ -407,6 +407,15 @@ fn f(v: &Value) -> f64 {
     }
 }
 
+/// The integer of an integer parameter's value (0 for any other value, which
+/// `deck::convert` never hands an integer parameter).
+fn int(v: &Value) -> i64 {
+    match v {
+        Value::Int(i) => *i,
+        _ => 0,
+    }
+}
+
 fn b(v: &Value) -> bool {
     matches!(v, Value::Bool(true))
 }
@@ -434,6 +443,21 @@ const CREEP: Kind = Kind::Float {
     min: Bound::Incl(-0.1),
     max: Bound::Incl(0.1),
 };
+
+/// An integer parameter: `deck::convert` hands it only a `Value::Int` within its kind's range
+/// (every range here starts at ≥ 0), so `int`'s other arm is never taken.
+macro_rules! int_param {
+    ($key:literal, $kind:expr, $unit:literal, $doc:literal, |$st:ident| $field:expr) => {
+        Param {
+            key: $key,
+            kind: $kind,
+            unit: $unit,
+            doc: $doc,
+            get: |$st: &DeckState| Value::Int($field as i64),
+            set: |$st: &mut DeckState, v: &Value| $field = int(v) as _,
+        }
+    };
+}
 
 macro_rules! float_param {
     ($key:literal, $kind:expr, $unit:literal, $doc:literal, |$st:ident| $field:expr) => {
@@ -492,20 +516,14 @@ static PARAMS: &[Param] = &[
         doc: "Kalker coefficients of the low-spin and two-point laws: Kalker's table (contact.md 3.2) or the exact solver's linear limit for the patch's g, nu (exact_law.md 5)",
         get: |st| Value::Str(match st.model.contact.kalker { KalkerSource::Table => "table", KalkerSource::Solver => "solver" }.into()),
         set: |st, v| st.model.contact.kalker = if s(v) == "solver" { KalkerSource::Solver } else { KalkerSource::Table } },
-    Param { key: "contact.exact.cells_per_axis", kind: Kind::Int { min: 16, max: 400 }, unit: "-",
-        doc: "cells across each axis of the Hertz patch for the exact law's steady solve (--model exact; exact_law.md 1)",
-        get: |st| Value::Int(st.model.contact.exact.cells_per_axis as i64),
-        set: |st, v| st.model.contact.exact.cells_per_axis = match v { Value::Int(i) => *i as usize, _ => 40 } },
+    int_param!("contact.exact.cells_per_axis", Kind::Int { min: 16, max: 400 }, "-",
+        "cells across each axis of the Hertz patch for the exact law's steady solve (--model exact; exact_law.md 1)", |st| st.model.contact.exact.cells_per_axis),
     float_param!("contact.exact.tolerance", Kind::Float { min: Bound::Incl(1e-14), max: Bound::Incl(1e-3) }, "-",
         "relative residual of the exact law's tangential Newton solve (exact_contact.md 5.2)", |st| st.model.contact.exact.tolerance),
-    Param { key: "contact.exact.kalker_cells", kind: Kind::Int { min: 16, max: 200 }, unit: "-",
-        doc: "cells per axis of the coarse grid of the solver's Kalker coefficients (contact.kalker = solver; the fine grid has twice as many; exact_law.md 5)",
-        get: |st| Value::Int(st.model.contact.exact.kalker_cells as i64),
-        set: |st, v| st.model.contact.exact.kalker_cells = match v { Value::Int(i) => *i as usize, _ => 20 } },
-    Param { key: "contact.exact.harmonic_cells", kind: Kind::Int { min: 16, max: 80 }, unit: "-",
-        doc: "cells per axis of the patch for Kalker's harmonic transient factors (contact.transient = kalker); kappa_max = 0.15 x cells (exact_law.md 3.2)",
-        get: |st| Value::Int(st.harmonic_cells as i64),
-        set: |st, v| st.harmonic_cells = match v { Value::Int(i) => *i as usize, _ => 20 } },
+    int_param!("contact.exact.kalker_cells", Kind::Int { min: 16, max: 200 }, "-",
+        "cells per axis of the coarse grid of the solver's Kalker coefficients (contact.kalker = solver; the fine grid has twice as many; exact_law.md 5)", |st| st.model.contact.exact.kalker_cells),
+    int_param!("contact.exact.harmonic_cells", Kind::Int { min: 16, max: 80 }, "-",
+        "cells per axis of the patch for Kalker's harmonic transient factors (contact.transient = kalker); kappa_max = 0.15 x cells (exact_law.md 3.2)", |st| st.harmonic_cells),
     // ---- wheel
     float_param!("wheel.radius_m", Kind::Float { min: Bound::Incl(0.01), max: Bound::Incl(5.0) }, "m",
         "wheel rolling radius R1; at least 1 cm (below, the Hertz curvature ratio leaves the tabulated range, deck_bounds.md)", |st| st.model.wheel.radius_m),
@@ -603,10 +621,8 @@ static PARAMS: &[Param] = &[
     // ---- frequency
     float_param!("frequency.start_hz", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(crate::deck::MAX_FREQUENCY_HZ) }, "Hz", "first frequency of the default grid; at most 1e12 Hz (deck_bounds.md)", |st| st.model.frequency.start_hz),
     float_param!("frequency.stop_hz", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(crate::deck::MAX_FREQUENCY_HZ) }, "Hz", "last frequency of the default grid; at most 1e12 Hz (deck_bounds.md)", |st| st.model.frequency.stop_hz),
-    Param { key: "frequency.points", kind: Kind::Int { min: 2, max: 10_000_000 }, unit: "-",
-        doc: "number of frequencies (>= 2, as for --freq START:STOP:N; one frequency: creep --freq-hz)",
-        get: |st| Value::Int(st.model.frequency.points as i64),
-        set: |st, v| st.model.frequency.points = match v { Value::Int(i) => *i as usize, _ => 2 } },
+    int_param!("frequency.points", Kind::Int { min: 2, max: 10_000_000 }, "-",
+        "number of frequencies (>= 2, as for --freq START:STOP:N; one frequency: creep --freq-hz)", |st| st.model.frequency.points),
     Param { key: "frequency.spacing", kind: Kind::Choice(&["log", "linear"]), unit: "-",
         doc: "grid spacing",
         get: |st| Value::Str(match st.model.frequency.spacing { Spacing::Log => "log", Spacing::Linear => "linear" }.into()),
@@ -655,18 +671,12 @@ static PARAMS: &[Param] = &[
         "simulated time (--duration-s overrides)", |st| st.time.duration_s),
     float_param!("simulate.resolve_hz", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1e6) }, "Hz",
         "highest frequency the step resolves: step_s <= 1/(20 f) (time_domain.md 4.2)", |st| st.time.resolve_hz),
-    Param { key: "simulate.record_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
-        doc: "write every n-th step to the history CSV",
-        get: |st| Value::Int(st.time.record_every as i64),
-        set: |st, v| st.time.record_every = match v { Value::Int(i) => *i as usize, _ => 1 } },
-    Param { key: "simulate.fastsim_nx", kind: Kind::Int { min: 2, max: 400 }, unit: "-",
-        doc: "FASTSIM (--model fastsim): elements along x on the centre strip at the static load; the largest element length is 2 a0 / nx (time_domain.md 3.5 c); cost ~ nx ny",
-        get: |st| Value::Int(st.time.fastsim_nx as i64),
-        set: |st, v| st.time.fastsim_nx = match v { Value::Int(i) => *i as usize, _ => 50 } },
-    Param { key: "simulate.fastsim_ny", kind: Kind::Int { min: 2, max: 400 }, unit: "-",
-        doc: "FASTSIM (--model fastsim): strips across y (time_domain.md 3.5 c)",
-        get: |st| Value::Int(st.time.fastsim_ny as i64),
-        set: |st, v| st.time.fastsim_ny = match v { Value::Int(i) => *i as usize, _ => 50 } },
+    int_param!("simulate.record_every", Kind::Int { min: 1, max: 1_000_000_000 }, "-",
+        "write every n-th step to the history CSV", |st| st.time.record_every),
+    int_param!("simulate.fastsim_nx", Kind::Int { min: 2, max: 400 }, "-",
+        "FASTSIM (--model fastsim): elements along x on the centre strip at the static load; the largest element length is 2 a0 / nx (time_domain.md 3.5 c); cost ~ nx ny", |st| st.time.fastsim_nx),
+    int_param!("simulate.fastsim_ny", Kind::Int { min: 2, max: 400 }, "-",
+        "FASTSIM (--model fastsim): strips across y (time_domain.md 3.5 c)", |st| st.time.fastsim_ny),
     Param { key: "simulate.fastsim_form", kind: Kind::Choice(FASTSIM_FORM_NAMES), unit: "-",
         doc: "FASTSIM: how a step is computed (time_domain.md 3.5 f-i): flat (default), fused, strips (strips in parallel), buffered, substeps (the reference) give the same numbers to rounding and differ in speed; merged merges a step's sub-steps into one shift, an approximation (3.5 h); fused with simulate.fastsim_iteration = linearised is the fast single evaluation (4.1)",
         get: |st| Value::Str(st.time.fastsim_form.name().into()),
@@ -676,14 +686,10 @@ static PARAMS: &[Param] = &[
         get: |st| Value::Str(st.time.fastsim_iteration.name().into()),
         set: |st, v| st.time.fastsim_iteration = FastsimIteration::from_name(s(v)).unwrap_or_default() },
     // ---- corrugation over many passes (issue 13, time_domain.md 8, 10.2): `wheelrail corrugate`
-    Param { key: "corrugate.passes", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
-        doc: "total wheel passes",
-        get: |st| Value::Int(st.time.passes as i64),
-        set: |st, v| st.time.passes = match v { Value::Int(i) => *i as u64, _ => 1 } },
-    Param { key: "corrugate.update_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
-        doc: "passes per wear update (the wear of one pass per class times this, time_domain.md 8.4)",
-        get: |st| Value::Int(st.time.update_every as i64),
-        set: |st, v| st.time.update_every = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    int_param!("corrugate.passes", Kind::Int { min: 1, max: 1_000_000_000 }, "-",
+        "total wheel passes", |st| st.time.passes),
+    int_param!("corrugate.update_every", Kind::Int { min: 1, max: 1_000_000_000 }, "-",
+        "passes per wear update (the wear of one pass per class times this, time_domain.md 8.4)", |st| st.time.update_every),
     Param { key: "corrugate.wear_law", kind: Kind::Choice(&["frictional-work", "archard"]), unit: "-",
         doc: "wear law: depth = k W/V q (frictional work, k in m^3/J) or (k/H) W/(mu V) q (Archard, k/H in m^2/N) (time_domain.md 8.1)",
         get: |st| Value::Str(st.time.wear_law.into()),
@@ -696,10 +702,8 @@ static PARAMS: &[Param] = &[
         "grid spacing of the roughness state (at most section / 8)", |st| st.time.grid_spacing_m),
     float_param!("corrugate.run_in_m", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(1000.0) }, "m",
         "run-in before the section over the same periodic roughness (time_domain.md 8.4)", |st| st.time.run_in_m),
-    Param { key: "corrugate.spectrum_every", kind: Kind::Int { min: 1, max: 1_000_000_000 }, unit: "-",
-        doc: "record a third-octave spectrum every this many updates",
-        get: |st| Value::Int(st.time.spectrum_every as i64),
-        set: |st, v| st.time.spectrum_every = match v { Value::Int(i) => *i as u64, _ => 1 } },
+    int_param!("corrugate.spectrum_every", Kind::Int { min: 1, max: 1_000_000_000 }, "-",
+        "record a third-octave spectrum every this many updates", |st| st.time.spectrum_every),
     float_param!("corrugate.max_relative_update", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(1.0) }, "-",
         "largest update M max|dDelta| / rms(Delta) (time_domain.md 8.4)", |st| st.time.max_relative_update),
     float_param!("corrugate.mix_speed_m_s", Kind::Float { min: Bound::Excl(0.0), max: Bound::Incl(150.0) }, "m/s",
@@ -734,14 +738,10 @@ static PARAMS: &[Param] = &[
         doc: "profile or spectrum CSV, relative to the deck file (to the working directory from --set)",
         get: |st| Value::Str(st.time.roughness_file.into()),
         set: |st, v| st.time.roughness_file = intern(s(v)) },
-    Param { key: "roughness.seed", kind: Kind::Int { min: 0, max: i64::MAX }, unit: "-",
-        doc: "seed of the spectrum's random phases (SplitMix64; the same seed gives the same profile)",
-        get: |st| Value::Int(st.time.roughness_seed as i64),
-        set: |st, v| st.time.roughness_seed = match v { Value::Int(i) => *i as u64, _ => 0 } },
-    Param { key: "roughness.per_band", kind: Kind::Int { min: 1, max: 64 }, unit: "-",
-        doc: "sinusoids per third-octave band of a spectrum (log-spaced inside the band)",
-        get: |st| Value::Int(st.time.roughness_per_band as i64),
-        set: |st, v| st.time.roughness_per_band = match v { Value::Int(i) => *i as usize, _ => 4 } },
+    int_param!("roughness.seed", Kind::Int { min: 0, max: i64::MAX }, "-",
+        "seed of the spectrum's random phases (SplitMix64; the same seed gives the same profile)", |st| st.time.roughness_seed),
+    int_param!("roughness.per_band", Kind::Int { min: 1, max: 64 }, "-",
+        "sinusoids per third-octave band of a spectrum (log-spaced inside the band)", |st| st.time.roughness_per_band),
     float_param!("roughness.rotation_per_displacement_per_m", Kind::Float { min: Bound::Incl(-1e4), max: Bound::Incl(1e4) }, "rad/m",
         "psi/Delta of a spectrum roughness (default that of the reference ripple)", |st| st.time.roughness_rotation_per_displacement_per_m),
     float_param!("roughness.fade_in_m", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(1000.0) }, "m",
@@ -775,10 +775,8 @@ static PARAMS: &[Param] = &[
         set: |st, v| st.fe.wheel_modes = if s(v) == "fe" { "fe" } else { "table" } },
     float_param!("wheel.fe_element_size_m", Kind::Float { min: Bound::Incl(0.005), max: Bound::Incl(0.06) }, "m",
         "wheel.modes = fe: element size of the wheel mesh (30 mm: frequencies within 1.2 % above a 7.5 mm mesh, section_fe.md 7)", |st| st.fe.wheel_h_m),
-    Param { key: "wheel.fe_max_order", kind: Kind::Int { min: 0, max: 20 }, unit: "-",
-        doc: "wheel.modes = fe: highest circumferential order n (nodal diameters) of the wheel modes",
-        get: |st| Value::Int(st.fe.wheel_n_max as i64),
-        set: |st, v| st.fe.wheel_n_max = match v { Value::Int(i) => *i as usize, _ => 10 } },
+    int_param!("wheel.fe_max_order", Kind::Int { min: 0, max: 20 }, "-",
+        "wheel.modes = fe: highest circumferential order n (nodal diameters) of the wheel modes", |st| st.fe.wheel_n_max),
     float_param!("wheel.fe_max_frequency_hz", Kind::Float { min: Bound::Incl(100.0), max: Bound::Incl(20000.0) }, "Hz",
         "wheel.modes = fe: highest natural frequency kept as a mode; the modes above are the static residual (section_fe.md 5.3)", |st| st.fe.wheel_max_freq_hz),
     float_param!("wheel.fe_loss_factor", Kind::Float { min: Bound::Incl(0.0), max: Bound::Incl(0.5) }, "-",

@@ -15,15 +15,21 @@ pub fn run(args: &[&str]) -> Output {
     bin().args(args).output().expect("run wheelrail")
 }
 
-/// Run `wheelrail args…`, require exit 0, and parse its standard output as JSON.
-pub fn json(args: &[&str]) -> serde_json::Value {
+/// Run `wheelrail args…`, require exit 0, and return its standard output (bytes, for
+/// bit-for-bit comparisons).
+pub fn ok(args: &[&str]) -> Vec<u8> {
     let out = run(args);
     assert!(
         out.status.success(),
         "{args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).expect("JSON")
+    out.stdout
+}
+
+/// Run `wheelrail args…`, require exit 0, and parse its standard output as JSON.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    serde_json::from_slice(&ok(args)).expect("JSON")
 }
 
 /// A scratch directory `wheelrail-<tag>-<pid>-<name>` under the system's temporary
