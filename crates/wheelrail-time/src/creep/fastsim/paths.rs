@@ -115,6 +115,31 @@ fn stay<const FLAT: bool>(
     }
 }
 
+/// An entry cell c of a sub-step (time_domain.md §3.5 c): the trial τ = −(a_j − x) w_new
+/// projected by [`project`] into `dst`, the trial into `trial` in the last sub-step only (in
+/// the others it is never read). A function, not a closure (§3.5 m, p).
+#[inline(always)]
+fn sweep_entry(
+    s: &StripStep,
+    xs: &[f64],
+    c: usize,
+    dst: (&mut [f64], &mut [f64]),
+    trial: (&mut [f64], &mut [f64]),
+    last: bool,
+) {
+    let x = xs[c];
+    let len = s.ajn - x;
+    let (ttx, tty) = (-len * s.wxn, -len * (s.wy0n + s.wy1n * x));
+    let bound = (s.c0 - s.c2 * (x * x)).max(0.0);
+    let (fx, fy) = project(ttx, tty, bound);
+    dst.0[c] = fx;
+    dst.1[c] = fy;
+    if last {
+        trial.0[c] = ttx;
+        trial.1[c] = tty;
+    }
+}
+
 /// One sub-step of one strip from `src` (the tractions at t_{k−1}, patch `[olo, ohi]`) into
 /// `dst`, and in the last sub-step the trial tractions into `trial`, for the cells of the
 /// patch at t_k (time_domain.md §3.5 c): cells whose upstream neighbour was in the patch
@@ -139,31 +164,32 @@ fn sweep_strip<const FLAT: bool>(
     let u0 = lo.max(olo + 1).max(1);
     let u1 = hi.min(ohi + 1);
     let hdx = 0.5 * dx;
-    let entry =
-        |c: isize, dst: &mut (&mut [f64], &mut [f64]), trial: &mut (&mut [f64], &mut [f64])| {
-            let cu = c as usize;
-            let x = xs[cu];
-            let len = s.ajn - x;
-            let (ttx, tty) = (-len * s.wxn, -len * (s.wy0n + s.wy1n * x));
-            let bound = (s.c0 - s.c2 * (x * x)).max(0.0);
-            let (fx, fy) = project(ttx, tty, bound);
-            dst.0[cu] = fx;
-            dst.1[cu] = fy;
-            trial.0[cu] = ttx;
-            trial.1[cu] = tty;
-        };
-    let (mut dst, mut trial) = (dst, trial);
+    // the entry cells [lo, u0) and (u1, hi], or the whole patch if no cell stays: two plain
+    // loops of usize (a chain of ranges or an inclusive range costs a test per cell, §3.5 p)
+    let (e0, e1) = if u0 > u1 { (hi + 1, hi) } else { (u0, u1) };
+    let (dst, trial) = (dst, trial);
+    for c in lo as usize..e0 as usize {
+        sweep_entry(
+            s,
+            xs,
+            c,
+            (&mut *dst.0, &mut *dst.1),
+            (&mut *trial.0, &mut *trial.1),
+            last,
+        );
+    }
+    for c in (e1 + 1) as usize..(hi + 1) as usize {
+        sweep_entry(
+            s,
+            xs,
+            c,
+            (&mut *dst.0, &mut *dst.1),
+            (&mut *trial.0, &mut *trial.1),
+            last,
+        );
+    }
     if u0 > u1 {
-        for c in lo..=hi {
-            entry(c, &mut dst, &mut trial);
-        }
         return;
-    }
-    for c in lo..u0 {
-        entry(c, &mut dst, &mut trial);
-    }
-    for c in (u1 + 1)..=hi {
-        entry(c, &mut dst, &mut trial);
     }
     let (a, b) = (u0 as usize, u1 as usize + 1);
     // ½Δx(w_y,old(x + Δx) + w_y,new(x)) = ay + by x.

@@ -166,15 +166,26 @@ fn slip_terms(_k: (), px: f64, py: f64, g: f64, _r: f64, x: f64) -> [f64; 3] {
 }
 
 /// The bulk's Jacobian terms of one cell (time_domain.md §3.5 i, j, m), the weight Δx m/2 taken
-/// out: A′ = g − r τx², B′ = −r τx τy, C′ = g − r τy² (1, 0, 1 in stick: |g| = 1, r = 0), B′x,
-/// C′x, C′x² (as (C′x)x).
+/// out: A′ = g − r τx², B′ = −r τx τy, C′ = g − r τy² (1, 0, 1 in stick: |g| = 1, r = 0).
 #[inline(always)]
-fn bulk_terms(_k: (), px: f64, py: f64, g: f64, r: f64, x: f64) -> [f64; 6] {
+fn bulk_terms(_k: (), px: f64, py: f64, g: f64, r: f64, _x: f64) -> [f64; 3] {
     let ge = g.abs();
     let a = ge - r * (px * px);
     let b = -(r * (px * py));
     let c = ge - r * (py * py);
-    [a, b, c, b * x, c * x, c * x * x]
+    [a, b, c]
+}
+
+/// The bulk's Jacobian terms of one cell times x (time_domain.md §3.5 i, j, m, p): B′x, C′x,
+/// C′x² (as (C′x)x), B′ and C′ computed by the same operations as in [`bulk_terms`] (the
+/// same values). A loop of its own: the six sums in one loop compiled half width with the
+/// accumulators spilled (§3.5 p).
+#[inline(always)]
+fn bulk_terms_x(_k: (), px: f64, py: f64, g: f64, r: f64, x: f64) -> [f64; 3] {
+    let ge = g.abs();
+    let b = -(r * (px * py));
+    let c = ge - r * (py * py);
+    [b * x, c * x, c * x * x]
 }
 
 /// The Jacobian moment terms of one entry cell with weight F = fa + fb x (time_domain.md
@@ -224,8 +235,13 @@ fn last_substep<const JAC: bool>(
     let u1 = hi.min(ohi + 1);
     // [u0, u1] (possibly empty): the bulk, weight Δx m/2
     let (u0, u1) = if u0 > u1 { (hi + 1, hi) } else { (u0, u1) };
-    for c in (lo..u0).chain(u1 + 1..=hi) {
-        entry(s, xs, c as usize, (fx, fy), (gs, rs));
+    // the entry cells: two plain loops (a chain of ranges was ≈ 6 % of a pass's
+    // instructions, §3.5 p)
+    for c in lo as usize..u0 as usize {
+        entry(s, xs, c, (fx, fy), (gs, rs));
+    }
+    for c in (u1 + 1) as usize..(hi + 1) as usize {
+        entry(s, xs, c, (fx, fy), (gs, rs));
     }
     let (a, b) = (u0 as usize, (u1 + 1) as usize);
     if a < b {
@@ -280,18 +296,12 @@ fn last_substep<const JAC: bool>(
             }
         }
         if ba < bb {
-            let r = ba..bb;
-            let v = lanes4(
-                &xs[r.clone()],
-                &fx[r.clone()],
-                &fy[r.clone()],
-                &gs[r.clone()],
-                &rs[r],
-                (),
-                bulk_terms,
-            );
-            for q in 0..6 {
-                mo[q] += fup * v[q];
+            let (xb, fxb, fyb) = (&xs[ba..bb], &fx[ba..bb], &fy[ba..bb]);
+            let (gb, rb) = (&gs[ba..bb], &rs[ba..bb]);
+            let [va, vb, vc] = lanes4(xb, fxb, fyb, gb, rb, (), bulk_terms);
+            let [vbx, vcx, vcx2] = lanes4(xb, fxb, fyb, gb, rb, (), bulk_terms_x);
+            for (q, v) in [va, vb, vc, vbx, vcx, vcx2].into_iter().enumerate() {
+                mo[q] += fup * v;
             }
         }
         let [sa, sb, sc, sbx, scx, scx2] = mo;
