@@ -280,7 +280,7 @@ fn last_substep<const JAC: bool>(
         let mut mo = [0.0; 6];
         let (ba, bb) = (a.max(lo), b.max(a.max(lo)));
         for (r0, r1) in [(lo, ba), (bb, hi + 1)] {
-            if r0 < r1 {
+            if r1 - r0 >= 4 {
                 let v = lanes4(
                     &xs[r0..r1],
                     &fx[r0..r1],
@@ -290,6 +290,20 @@ fn last_substep<const JAC: bool>(
                     (s.ajn, -1.0),
                     entry_terms,
                 );
+                for q in 0..6 {
+                    mo[q] += v[q];
+                }
+            } else if r0 < r1 {
+                // fewer than four cells (the usual one): lane 0 of lanes4 without the lanes'
+                // totals, which would add only zeros (a −0 total would become +0, which mo,
+                // +0 or a non-zero sum, does not see: the same bits; §3.5 p)
+                let mut v = [0.0; 6];
+                for c in r0..r1 {
+                    let t = entry_terms((s.ajn, -1.0), fx[c], fy[c], gs[c], rs[c], xs[c]);
+                    for q in 0..6 {
+                        v[q] += t[q];
+                    }
+                }
                 for q in 0..6 {
                     mo[q] += v[q];
                 }
