@@ -260,10 +260,11 @@ fn last_substep<const JAC: bool>(
         );
     }
     let (lo, hi) = (lo as usize, hi as usize);
-    // the sums from τ, g, r with the terms inline (time_domain.md §3.5 m): one pass over the
-    // final patch (forces, slip work, slip count), and for the Jacobian one over the bulk and
-    // the few entry cells, and one over the patch for the slipping cells' τ (each sum four
-    // lanes, as the dot products of §3.5 j: the same bits but for the last three sums)
+    // the sums from τ, g, r with the terms inline (time_domain.md §3.5 m, p): one pass over
+    // the final patch (forces, slip work, slip count), and for the Jacobian two over the bulk
+    // (three moments each), one over the few entry cells, and one over the patch for the
+    // slipping cells' τ (each sum four lanes, as the dot products of §3.5 j: the same bits but
+    // for the last three sums)
     let np = hi + 1 - lo;
     let (xp, fxp, fyp) = (&xs[lo..=hi], &fx[lo..=hi], &fy[lo..=hi]);
     let (gp, rp) = (&gs[lo..=hi], &rs[lo..=hi]);
