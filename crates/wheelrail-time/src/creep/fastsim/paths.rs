@@ -262,9 +262,21 @@ struct StripSums {
     patch_cells: usize,
 }
 
+/// Every strip's constants of one evaluation (`Fused`, [`plan_strips`]): strip j's m + 1
+/// [`StripStep`]s at j (m + 1), η_j, √(1 − η_j²), and w_x of t_k on strip j at k ny + j.
+#[derive(Default)]
+struct Plan {
+    steps: Vec<StripStep>,
+    etas: Vec<f64>,
+    roots: Vec<f64>,
+    wx: Vec<f64>,
+}
+
 /// The work buffers of one strip (reused from strip to strip).
 struct Scratch {
     steps: Vec<StripStep>,
+    /// `Fused`: every strip's constants ([`plan_strips`]).
+    plan: Plan,
     bufs: [Vec<f64>; 4],
     trial: [Vec<f64>; 2],
 }
@@ -273,6 +285,7 @@ impl Scratch {
     fn new(n: usize, m: usize) -> Self {
         Scratch {
             steps: vec![StripStep::default(); m + 1],
+            plan: Plan::default(),
             bufs: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             trial: [vec![0.0; n], vec![0.0; n]],
         }
@@ -388,27 +401,51 @@ fn strip_body<const FLAT: bool>(
     strip_sums(sh, steps, eta, (fbx, fby), (trx, try_), dst, gs)
 }
 
+/// η_j of strip j of `ny` (time_domain.md §3.5 c).
+#[inline(always)]
+fn strip_eta(ny: usize, j: usize) -> f64 {
+    -1.0 + (2.0 * j as f64 + 1.0) / ny as f64
+}
+
+/// The spin term's w_x of sub-step k's time t_k on the strip at η (time_domain.md §3.5 c, m).
+#[inline(always)]
+fn strip_wx(p: &SubStep, eta: f64) -> f64 {
+    p.wx0 - p.xis * (p.b * eta) / p.l.2
+}
+
 /// The constants of strip j at the sub-steps k = 1 … m into `steps` (`steps[0]`: the patch
 /// at t_0 only) (time_domain.md §3.5 c); returns η_j. Inlined into the strip functions
 /// (as before the split).
 #[inline(always)]
 fn strip_steps(sh: &Shared, j: usize, steps: &mut [StripStep]) -> f64 {
-    let (n, m, dx, ins) = (sh.n, sh.m, sh.dx, sh.ins);
-    let eta = -1.0 + (2.0 * j as f64 + 1.0) / sh.ny as f64;
+    let eta = strip_eta(sh.ny, j);
     let root = (1.0 - eta * eta).sqrt();
+    fill_steps(sh, eta, root, |k| strip_wx(&sh.subs[k], eta), steps);
+    eta
+}
+
+/// [`strip_steps`] from η, √(1 − η²) and w_x at t_k (`wx(k)`, k = 0 … m).
+#[inline(always)]
+fn fill_steps(
+    sh: &Shared,
+    eta: f64,
+    root: f64,
+    wx: impl Fn(usize) -> f64,
+    steps: &mut [StripStep],
+) {
+    let (n, m, dx, ins) = (sh.n, sh.m, sh.dx, sh.ins);
     // Patch at t_0 (the reference's "old" range of sub-step 1), then per sub-step.
     let (lo0, hi0) = in_patch(n, dx, ins[0].semi_axes_m[0] * root);
     steps[0].lo = lo0;
     steps[0].hi = hi0;
     // w_x at t_0 … t_m: the spin term ξs y/L3 is the strip's; t_{k−1}'s value is sub-step
     // k's "old" one (the same expression and operands as before, so the same bits).
-    let wx = |p: &SubStep| p.wx0 - p.xis * (p.b * eta) / p.l.2;
-    let mut wxo = wx(&sh.subs[0]);
+    let mut wxo = wx(0);
     for k in 1..=m {
         let (po, pn) = (&sh.subs[k - 1], &sh.subs[k]);
         let an = ins[k].semi_axes_m[0];
         let ajn = an * root;
-        let wxn = wx(pn);
+        let wxn = wx(k);
         let (lo, hi) = in_patch(n, dx, ajn);
         steps[k] = StripStep {
             ajn,
@@ -425,7 +462,36 @@ fn strip_steps(sh: &Shared, j: usize, steps: &mut [StripStep]) -> f64 {
         };
         wxo = wxn;
     }
-    eta
+}
+
+/// Every strip's constants of [`strip_steps`] into `plan.steps` (strip j's at j (m + 1)) and
+/// η_j into `plan.etas` (`Fused`, by its strip 0, so that this is compiled with AVX2 as the
+/// strips are; time_domain.md §3.5 c, p): the same expressions of the same operands (the same
+/// bits), with η_j, √(1 − η_j²) and the w_x of every strip and t_k in loops over the strips
+/// (four strips per division and square root) instead of one strip's at a time.
+#[inline(always)]
+fn plan_strips(sh: &Shared, plan: &mut Plan) {
+    let (ny, m1) = (sh.ny, sh.m + 1);
+    plan.steps.resize(ny * m1, StripStep::default());
+    plan.etas.resize(ny, 0.0);
+    plan.roots.resize(ny, 0.0);
+    plan.wx.resize(ny * m1, 0.0);
+    for (j, e) in plan.etas.iter_mut().enumerate() {
+        *e = strip_eta(ny, j);
+    }
+    for (r, &e) in plan.roots.iter_mut().zip(&plan.etas) {
+        *r = (1.0 - e * e).sqrt();
+    }
+    for (p, w) in sh.subs.iter().zip(plan.wx.chunks_exact_mut(ny)) {
+        for (w, &e) in w.iter_mut().zip(&plan.etas) {
+            *w = strip_wx(p, e);
+        }
+    }
+    let wx = &plan.wx;
+    for (j, st) in plan.steps.chunks_exact_mut(m1).enumerate() {
+        let (eta, root) = (plan.etas[j], plan.roots[j]);
+        fill_steps(sh, eta, root, |k| wx[k * ny + j], st);
+    }
 }
 
 /// The sums of one strip over its final patch (time_domain.md §3.5 c, f) from the final
@@ -784,7 +850,8 @@ impl Law {
                     }
                     if sensitivity {
                         offs.push(j * n + lo.max(0) as usize);
-                        ranges.push(record_patches(&scr.steps, &mut patches));
+                        let plan = &scr.plan.steps[j * (m + 1)..(j + 1) * (m + 1)];
+                        ranges.push(record_patches(plan, &mut patches));
                     }
                     sums.push(su);
                 }

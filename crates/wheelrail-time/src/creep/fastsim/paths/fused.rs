@@ -5,7 +5,7 @@
 //! construction) and, on request, the per-cell projection factor kept for the state shift of
 //! the single evaluation (§4.1).
 
-use super::{strip_steps, sweep_strip, Scratch, Shared, StripStep, StripSums};
+use super::{plan_strips, sweep_strip, Scratch, Shared, StripStep, StripSums};
 
 /// The projection factor recorded for a cell in stick (a slipping cell records g ∈ [0, 1]).
 pub(in crate::creep) const STICK: f64 = -1.0;
@@ -352,6 +352,8 @@ fn last_substep<const JAC: bool>(
 /// `dst` and the projection factors g, r into `gr` (the sensitivity's row) or, without it,
 /// into `scr.trial[0]`, `scr.trial[1]`; no other cell of `dst`, `gr` is written. Returns the
 /// sums and [lo, hi, u0, u1], [u0, u1] the cells whose upstream neighbour was in the patch.
+/// The strip's constants are read from `scr.plan`, which strip 0 fills for all strips
+/// (`paths::plan_strips`): the strips are called in order, 0 first.
 ///
 /// Dispatch (time_domain.md §3.5 j): the same source compiled twice, with AVX2 (four cells
 /// per instruction) where the processor has it and for the baseline target otherwise; no
@@ -399,8 +401,12 @@ fn strip_fused_body(
     scr: &mut Scratch,
 ) -> (StripSums, [isize; 4]) {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
-    let eta = strip_steps(sh, j, &mut scr.steps);
-    let steps = &scr.steps;
+    // the strip's constants, computed for all strips by strip 0 (paths::plan_strips, §3.5 p)
+    if j == 0 {
+        plan_strips(sh, &mut scr.plan);
+    }
+    let steps = &scr.plan.steps[j * (m + 1)..(j + 1) * (m + 1)];
+    let eta = scr.plan.etas[j];
     let [b0, b1, b2, b3] = &mut scr.bufs;
     let [gs, tr] = &mut scr.trial;
     // Sub-steps 1 … m − 1 ping-pong between (b2, b3) and (b0, b1) starting from `src` …
