@@ -5,7 +5,7 @@
 //! construction) and, on request, the per-cell projection factor kept for the state shift of
 //! the single evaluation (§4.1).
 
-use super::{strip_steps, sweep_strip, Scratch, Shared, StripStep, StripSums};
+use super::{plan_strips, sweep_strip, Scratch, Shared, StripStep, StripSums};
 
 /// The projection factor recorded for a cell in stick (a slipping cell records g ∈ [0, 1]).
 pub(in crate::creep) const STICK: f64 = -1.0;
@@ -166,15 +166,26 @@ fn slip_terms(_k: (), px: f64, py: f64, g: f64, _r: f64, x: f64) -> [f64; 3] {
 }
 
 /// The bulk's Jacobian terms of one cell (time_domain.md §3.5 i, j, m), the weight Δx m/2 taken
-/// out: A′ = g − r τx², B′ = −r τx τy, C′ = g − r τy² (1, 0, 1 in stick: |g| = 1, r = 0), B′x,
-/// C′x, C′x² (as (C′x)x).
+/// out: A′ = g − r τx², B′ = −r τx τy, C′ = g − r τy² (1, 0, 1 in stick: |g| = 1, r = 0).
 #[inline(always)]
-fn bulk_terms(_k: (), px: f64, py: f64, g: f64, r: f64, x: f64) -> [f64; 6] {
+fn bulk_terms(_k: (), px: f64, py: f64, g: f64, r: f64, _x: f64) -> [f64; 3] {
     let ge = g.abs();
     let a = ge - r * (px * px);
     let b = -(r * (px * py));
     let c = ge - r * (py * py);
-    [a, b, c, b * x, c * x, c * x * x]
+    [a, b, c]
+}
+
+/// The bulk's Jacobian terms of one cell times x (time_domain.md §3.5 i, j, m, p): B′x, C′x,
+/// C′x² (as (C′x)x), B′ and C′ computed by the same operations as in [`bulk_terms`] (the
+/// same values). A loop of its own: the six sums in one loop compiled half width with the
+/// accumulators spilled (§3.5 p).
+#[inline(always)]
+fn bulk_terms_x(_k: (), px: f64, py: f64, g: f64, r: f64, x: f64) -> [f64; 3] {
+    let ge = g.abs();
+    let b = -(r * (px * py));
+    let c = ge - r * (py * py);
+    [b * x, c * x, c * x * x]
 }
 
 /// The Jacobian moment terms of one entry cell with weight F = fa + fb x (time_domain.md
@@ -224,8 +235,13 @@ fn last_substep<const JAC: bool>(
     let u1 = hi.min(ohi + 1);
     // [u0, u1] (possibly empty): the bulk, weight Δx m/2
     let (u0, u1) = if u0 > u1 { (hi + 1, hi) } else { (u0, u1) };
-    for c in (lo..u0).chain(u1 + 1..=hi) {
-        entry(s, xs, c as usize, (fx, fy), (gs, rs));
+    // the entry cells: two plain loops (a chain of ranges was ≈ 6 % of a pass's
+    // instructions, §3.5 p)
+    for c in lo as usize..u0 as usize {
+        entry(s, xs, c, (fx, fy), (gs, rs));
+    }
+    for c in (u1 + 1) as usize..(hi + 1) as usize {
+        entry(s, xs, c, (fx, fy), (gs, rs));
     }
     let (a, b) = (u0 as usize, (u1 + 1) as usize);
     if a < b {
@@ -244,10 +260,11 @@ fn last_substep<const JAC: bool>(
         );
     }
     let (lo, hi) = (lo as usize, hi as usize);
-    // the sums from τ, g, r with the terms inline (time_domain.md §3.5 m): one pass over the
-    // final patch (forces, slip work, slip count), and for the Jacobian one over the bulk and
-    // the few entry cells, and one over the patch for the slipping cells' τ (each sum four
-    // lanes, as the dot products of §3.5 j: the same bits but for the last three sums)
+    // the sums from τ, g, r with the terms inline (time_domain.md §3.5 m, p): one pass over
+    // the final patch (forces, slip work, slip count), and for the Jacobian two over the bulk
+    // (three moments each), one over the few entry cells, and one over the patch for the
+    // slipping cells' τ (each sum four lanes, as the dot products of §3.5 j: the same bits but
+    // for the last three sums)
     let np = hi + 1 - lo;
     let (xp, fxp, fyp) = (&xs[lo..=hi], &fx[lo..=hi], &fy[lo..=hi]);
     let (gp, rp) = (&gs[lo..=hi], &rs[lo..=hi]);
@@ -264,7 +281,7 @@ fn last_substep<const JAC: bool>(
         let mut mo = [0.0; 6];
         let (ba, bb) = (a.max(lo), b.max(a.max(lo)));
         for (r0, r1) in [(lo, ba), (bb, hi + 1)] {
-            if r0 < r1 {
+            if r1 - r0 >= 4 {
                 let v = lanes4(
                     &xs[r0..r1],
                     &fx[r0..r1],
@@ -277,21 +294,29 @@ fn last_substep<const JAC: bool>(
                 for q in 0..6 {
                     mo[q] += v[q];
                 }
+            } else if r0 < r1 {
+                // fewer than four cells (the usual one): lane 0 of lanes4 without the lanes'
+                // totals, which would add only zeros (a −0 total would become +0, which mo,
+                // +0 or a non-zero sum, does not see: the same bits; §3.5 p)
+                let mut v = [0.0; 6];
+                for c in r0..r1 {
+                    let t = entry_terms((s.ajn, -1.0), fx[c], fy[c], gs[c], rs[c], xs[c]);
+                    for q in 0..6 {
+                        v[q] += t[q];
+                    }
+                }
+                for q in 0..6 {
+                    mo[q] += v[q];
+                }
             }
         }
         if ba < bb {
-            let r = ba..bb;
-            let v = lanes4(
-                &xs[r.clone()],
-                &fx[r.clone()],
-                &fy[r.clone()],
-                &gs[r.clone()],
-                &rs[r],
-                (),
-                bulk_terms,
-            );
-            for q in 0..6 {
-                mo[q] += fup * v[q];
+            let (xb, fxb, fyb) = (&xs[ba..bb], &fx[ba..bb], &fy[ba..bb]);
+            let (gb, rb) = (&gs[ba..bb], &rs[ba..bb]);
+            let [va, vb, vc] = lanes4(xb, fxb, fyb, gb, rb, (), bulk_terms);
+            let [vbx, vcx, vcx2] = lanes4(xb, fxb, fyb, gb, rb, (), bulk_terms_x);
+            for (q, v) in [va, vb, vc, vbx, vcx, vcx2].into_iter().enumerate() {
+                mo[q] += fup * v;
             }
         }
         let [sa, sb, sc, sbx, scx, scx2] = mo;
@@ -327,6 +352,8 @@ fn last_substep<const JAC: bool>(
 /// `dst` and the projection factors g, r into `gr` (the sensitivity's row) or, without it,
 /// into `scr.trial[0]`, `scr.trial[1]`; no other cell of `dst`, `gr` is written. Returns the
 /// sums and [lo, hi, u0, u1], [u0, u1] the cells whose upstream neighbour was in the patch.
+/// The strip's constants are read from `scr.plan`, which strip 0 fills for all strips
+/// (`paths::plan_strips`): the strips are called in order, 0 first.
 ///
 /// Dispatch (time_domain.md §3.5 j): the same source compiled twice, with AVX2 (four cells
 /// per instruction) where the processor has it and for the baseline target otherwise; no
@@ -374,8 +401,12 @@ fn strip_fused_body(
     scr: &mut Scratch,
 ) -> (StripSums, [isize; 4]) {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
-    let eta = strip_steps(sh, j, &mut scr.steps);
-    let steps = &scr.steps;
+    // the strip's constants, computed for all strips by strip 0 (paths::plan_strips, §3.5 p)
+    if j == 0 {
+        plan_strips(sh, &mut scr.plan);
+    }
+    let steps = &scr.plan.steps[j * (m + 1)..(j + 1) * (m + 1)];
+    let eta = scr.plan.etas[j];
     let [b0, b1, b2, b3] = &mut scr.bufs;
     let [gs, tr] = &mut scr.trial;
     // Sub-steps 1 … m − 1 ping-pong between (b2, b3) and (b0, b1) starting from `src` …
