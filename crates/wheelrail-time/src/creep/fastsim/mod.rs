@@ -41,6 +41,35 @@ pub(super) fn in_patch(cells: usize, dx: f64, aj: f64) -> (isize, isize) {
     (lo, hi)
 }
 
+/// [`in_patch`] with ⌊⌋, ⌈⌉ through the integer conversion (the state shift's form,
+/// time_domain.md §3.5 q): the same pair for every input. For v not NaN, t = v as isize is
+/// v truncated (saturated beyond ±2⁶³), and t as f64 is exact wherever t is not saturated
+/// (|t| < 2⁵³, or v an integer), so ⌊v⌋ = t − [t > v] and ⌈v⌉ = t + [t < v] (saturating: the
+/// saturated ⌊⌋, ⌈⌉ of `as`); NaN gives 0 as `floor() as isize` does.
+fn in_patch_exact(cells: usize, dx: f64, aj: f64) -> (isize, isize) {
+    let c = cells as f64 / 2.0 - 0.5;
+    let r = aj / dx;
+    let (vl, vh) = (c - r, c + r);
+    let (tl, th) = (vl as isize, vh as isize);
+    let fl = tl.saturating_sub(isize::from(tl as f64 > vl));
+    let ch = th.saturating_add(isize::from((th as f64) < vh));
+    ((fl + 1).max(0), (ch - 1).min(cells as isize - 1))
+}
+
+/// The state shift's work arrays (time_domain.md §3.5 q): the path weights per sub-step,
+/// the radial factors of a strip's final patch, the edge cells' (F, X).
+#[derive(Default)]
+struct ShiftBufs {
+    wk: Vec<[f64; 3]>,
+    rad: Vec<f64>,
+    fw: Vec<[f64; 2]>,
+}
+
+thread_local! {
+    /// The buffers of the last state shift on this thread, reused by the next.
+    static SHIFT_BUFS: std::cell::Cell<Option<ShiftBufs>> = const { std::cell::Cell::new(None) };
+}
+
 impl FastsimState {
     /// A released state (zero tractions) for the law at `input` and rail step `step_s`:
     /// Δx_max = 2a0/nx, m = ⌈Vh/Δx_max⌉, Δx = Vh/m (time_domain.md §3.5 c).
@@ -543,19 +572,23 @@ impl Law {
         };
         let m = sens.a_sub.len() - 1;
         let hdx = 0.5 * dx;
+        // This thread's buffers of the last shift (time_domain.md §3.5 q): every element read
+        // below is written before in the same shift.
+        let mut bufs = SHIFT_BUFS.with(|c| c.take()).unwrap_or_default();
+        let ShiftBufs { wk, rad, fw } = &mut bufs;
         // Per sub-step k the path weights k/m, ½Δx k/m, ½Δx (k − 1)/m (the same expressions
         // as per cell before), and the bulk's X − F x (the same for every strip).
-        let wk: Vec<[f64; 3]> = (0..=m)
-            .map(|k| {
-                let kf = k as f64 / m as f64;
-                let w_old = if k > 0 {
-                    hdx * (k - 1) as f64 / m as f64
-                } else {
-                    0.0
-                };
-                [kf, hdx * kf, w_old]
-            })
-            .collect();
+        wk.clear();
+        wk.extend((0..=m).map(|k| {
+            let kf = k as f64 / m as f64;
+            let w_old = if k > 0 {
+                hdx * (k - 1) as f64 / m as f64
+            } else {
+                0.0
+            };
+            [kf, hdx * kf, w_old]
+        }));
+        let wk = &wk[..];
         let gx: f64 = (1..=m)
             .map(|k| {
                 let (kf, q) = (k as f64 / m as f64, (m - k) as f64);
@@ -564,8 +597,14 @@ impl Law {
             .sum();
         let ia2 = 1.0 / (an * an);
         // the radial factors of the strip's final patch, kept for its mirror strip
-        let mut rad = vec![0.0; n];
+        if rad.len() < n {
+            rad.resize(n, 0.0);
+        }
+        let rad = &mut rad[..n];
         let mut rad_key: Option<(u64, isize, isize)> = None;
+        // the edge cells' path weights (F, X) of the last strip walked, kept for its mirror
+        // strip when its patches are the same (time_domain.md §3.5 q)
+        let mut walk_key: Option<(u64, [isize; 4], usize)> = None;
         // the strips in the order 0, ny − 1, 1, ny − 2, … (each writes only its own row)
         let order = (0..ny.div_ceil(2)).flat_map(|j| {
             let jm = ny - 1 - j;
@@ -620,49 +659,72 @@ impl Law {
                     (&sens.g[gi(a)..gi(b)], &sens.r[gi(a)..gi(b)]),
                 );
             }
-            for i in (lo..p0.min(hi + 1)).chain((p1 + 1).max(lo)..=hi) {
-                let iu = i as usize;
-                // ∂τ_trial/∂ξ_{n+1} along the material path of cell i (stick): the entry
-                // term at t_ke (weight k_e/m) and the trapezoid increments after it (weights
-                // (k−1)/m, k/m at the path's positions): −(F ∂w/∂ξ at the F-weighted mean x)
-                let (mut f, mut fx) = (0.0, 0.0);
-                let mut c = i;
-                let mut k = m;
-                while k > 0 {
-                    let x = xs[c as usize];
-                    let [kf, w_new, w_old] = wk[k];
-                    if c >= 1 && inside(k - 1, c - 1) {
-                        f += w_new + w_old;
-                        fx += w_new * x + w_old * (x + dx);
-                        c -= 1;
-                        k -= 1;
-                    } else {
-                        let len = sens.a_sub[k] * root - x;
-                        f += len * kf;
-                        fx += len * kf * x;
-                        break;
+            // The edge cells: [lo, p0) and (p1, hi], in that order.
+            let edges = [(lo, p0.min(hi + 1)), ((p1 + 1).max(lo), hi + 1)];
+            // ∂τ_trial/∂ξ_{n+1} along the material path of cell i (stick): the entry term at
+            // t_ke (weight k_e/m) and the trapezoid increments after it (weights (k−1)/m, k/m
+            // at the path's positions): −(F ∂w/∂ξ at the F-weighted mean x). F and X depend
+            // only on the strip's patches, a(t_k)·√(1 − η²) and the cells, so the mirror strip
+            // ny − 1 − j (walked next) reuses them where those are the same bit for bit.
+            let same_walk = walk_key.is_some_and(|(rk, rr, jp)| {
+                rk == rim0.to_bits()
+                    && rr == *r
+                    && sens.patches[jp * (m + 1)..(jp + 1) * (m + 1)] == *patch
+            });
+            if !same_walk {
+                fw.clear();
+                for &(a, b) in &edges {
+                    for i in a..b {
+                        let (mut f, mut fx) = (0.0, 0.0);
+                        let mut c = i;
+                        let mut k = m;
+                        while k > 0 {
+                            let x = xs[c as usize];
+                            let [kf, w_new, w_old] = wk[k];
+                            if c >= 1 && inside(k - 1, c - 1) {
+                                f += w_new + w_old;
+                                fx += w_new * x + w_old * (x + dx);
+                                c -= 1;
+                                k -= 1;
+                            } else {
+                                let len = sens.a_sub[k] * root - x;
+                                f += len * kf;
+                                fx += len * kf * x;
+                                break;
+                            }
+                        }
+                        fw.push([f, fx]);
                     }
                 }
-                let (ux, uy) = (
-                    -(f * d[0] * il1 - f * d[2] * yn * il3),
-                    -(f * d[1] * il2 + fx * d[2] * il3),
-                );
-                let k = row + iu;
-                let (dtx, dty) = shift_cell(
-                    out.tx[k],
-                    out.ty[k],
-                    sens.g[gi(iu)],
-                    sens.r[gi(iu)],
-                    ux,
-                    uy,
-                    rad[iu],
-                );
-                out.tx[k] += dtx;
-                out.ty[k] += dty;
+                walk_key = Some((rim0.to_bits(), *r, j));
+            }
+            let mut w = 0;
+            for &(a, b) in &edges {
+                if a >= b {
+                    continue;
+                }
+                let (a, b) = (a as usize, b as usize);
+                let len = b - a;
+                let fws = &fw[w..w + len];
+                w += len;
+                let txs = &mut out.tx[row + a..row + b];
+                let tys = &mut out.ty[row + a..row + b];
+                let (gs, rs) = (&sens.g[gi(a)..gi(b)], &sens.r[gi(a)..gi(b)]);
+                let rads = &rad[a..b];
+                for c in 0..len {
+                    let [f, fx] = fws[c];
+                    let (ux, uy) = (
+                        -(f * d[0] * il1 - f * d[2] * yn * il3),
+                        -(f * d[1] * il2 + fx * d[2] * il3),
+                    );
+                    let (dtx, dty) = shift_cell(txs[c], tys[c], gs[c], rs[c], ux, uy, rads[c]);
+                    txs[c] += dtx;
+                    tys[c] += dty;
+                }
             }
             // The patch at `to`: cells that leave it are released, cells that enter take the
             // entry value of §3.5 c at `to` (projected).
-            let (lo2, hi2) = in_patch(n, dx, to.semi_axes_m[0] * root);
+            let (lo2, hi2) = in_patch_exact(n, dx, to.semi_axes_m[0] * root);
             for i in (lo.min(lo2)..lo.max(lo2)).chain(hi.min(hi2) + 1..=hi.max(hi2)) {
                 let iu = i as usize;
                 if i < 0 || iu >= n {
@@ -677,6 +739,7 @@ impl Law {
                 out.ty[row + iu] = ty;
             }
         }
+        SHIFT_BUFS.with(|c| c.set(Some(bufs)));
         out
     }
 }
