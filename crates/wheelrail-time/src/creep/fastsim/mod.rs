@@ -772,3 +772,50 @@ pub(super) mod simd {
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod in_patch_tests {
+    use super::{in_patch, in_patch_exact};
+
+    /// The state shift's integer ⌊⌋, ⌈⌉ give the pair of `f64::floor`, `ceil` (time_domain.md
+    /// §3.5 q) on grids of the tests and the benchmark, for half-lengths that put c ± r on
+    /// and next to integers, zero, negative, tiny, huge, infinite and NaN.
+    #[test]
+    fn the_exact_patch_is_the_floor_ceiling_patch() {
+        let mut checked = 0;
+        for cells in [2usize, 8, 12, 20, 50, 64, 120, 1000] {
+            for dx in [1.0, 0.3, 9.27e-5, 1.139e-4, 1e-9] {
+                let mut ajs = vec![
+                    0.0,
+                    -0.0,
+                    f64::MIN_POSITIVE,
+                    5e-324,
+                    1e300,
+                    f64::INFINITY,
+                    f64::NAN,
+                ];
+                for k in -20..=2 * cells as i64 + 20 {
+                    let aj = k as f64 * 0.5 * dx;
+                    // aj and its two neighbouring doubles (by their bits; aj ≠ 0)
+                    let b = aj.to_bits();
+                    ajs.push(aj * (1.0 + 1e-15));
+                    if aj != 0.0 {
+                        ajs.extend([aj, f64::from_bits(b + 1), f64::from_bits(b - 1)]);
+                    }
+                }
+                for k in 0..500 {
+                    ajs.push(dx * cells as f64 * 0.0173 * k as f64);
+                }
+                for aj in ajs {
+                    assert_eq!(
+                        in_patch_exact(cells, dx, aj),
+                        in_patch(cells, dx, aj),
+                        "cells {cells}, dx {dx:e}, a_j {aj:e}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 10_000);
+    }
+}
