@@ -262,6 +262,33 @@ struct StripSums {
     patch_cells: usize,
 }
 
+/// The strips' sums times ΔxΔy added in strip order (time_domain.md §3.5 f), and the
+/// slipping and patch cells counted.
+#[derive(Default)]
+struct Totals {
+    out: CreepOutput,
+    slip_cells: usize,
+    patch_cells: usize,
+}
+
+impl Totals {
+    /// Add strip sums `s` with the cell area `da` over the sub-step `hs`.
+    #[inline]
+    fn add(&mut self, s: &StripSums, da: f64, hs: f64) {
+        let out = &mut self.out;
+        for c in 0..3 {
+            out.q[c] += s.q[c] * da;
+            out.d_load[c] += s.d_load[c] * da;
+            for r in 0..3 {
+                out.d_xi[r][c] += s.d_xi[r][c] * da;
+            }
+        }
+        out.slip_power_w += s.slip_work * da / hs;
+        self.slip_cells += s.slip_cells;
+        self.patch_cells += s.patch_cells;
+    }
+}
+
 /// Every strip's constants of one evaluation (`Fused`, [`plan_strips`]): strip j's m + 1
 /// [`StripStep`]s at j (m + 1), η_j, √(1 − η_j²), and w_x of t_k on strip j at k ny + j.
 #[derive(Default)]
@@ -820,6 +847,8 @@ impl Law {
                 v,
             }
         };
+        let da = dx * 2.0 * sh.bn / ny as f64;
+        let mut tot = Totals::default();
         let mut sens: Option<Sensitivity> = None;
         let sums: Vec<StripSums> = if form == FastsimForm::Fused {
             // Each strip's last sub-step writes its final patch straight into the new
@@ -836,14 +865,16 @@ impl Law {
             let mut offs = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
             let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
-            let mut sums = Vec::with_capacity(ny);
+            // the strips' sums added as each strip ends, into the totals in strip order
+            // (the same additions in the same order as over a vector of them, §3.5 r)
+            let mut su = StripSums::default();
             with_scratch(n, m, |scr| {
                 let rows = tx.chunks_mut(n).zip(ty.chunks_mut(n)).enumerate();
                 let mut grs = gv.chunks_mut(n).zip(rv.chunks_mut(n));
                 for (j, (txr, tyr)) in rows {
                     let gr = grs.next();
-                    let (su, r) =
-                        fused::strip_fused(&sh, j, src(j), (&mut *txr, &mut *tyr), gr, scr);
+                    let dst = (&mut *txr, &mut *tyr);
+                    let r = fused::strip_fused(&sh, j, src(j), dst, gr, scr, &mut su);
                     let [lo, hi, ..] = r;
                     if let Some(d) = &dirty {
                         spare::clear_outside(txr, tyr, d[j], lo, hi);
@@ -853,7 +884,7 @@ impl Law {
                         let plan = &scr.plan.steps[j * (m + 1)..(j + 1) * (m + 1)];
                         ranges.push(record_patches(plan, &mut patches));
                     }
-                    sums.push(su);
+                    tot.add(&su, da, hs);
                 }
             });
             st.tx = tx;
@@ -861,7 +892,7 @@ impl Law {
             if sensitivity {
                 sens = Some(shift_data(gv, rv, offs, ranges, patches));
             }
-            sums
+            Vec::new()
         } else if form == FastsimForm::Flat && sensitivity && jacobian {
             // As below, with the projection factors and the patches kept for the state shift
             // (time_domain.md §3.5 i).
@@ -927,21 +958,14 @@ impl Law {
                 .map(|(j, (tx, ty))| strip::<false>(&sh, j, src(j), (tx, ty), &mut scr, None))
                 .collect()
         };
-        let da = dx * 2.0 * sh.bn / ny as f64;
-        let mut out = CreepOutput::default();
-        let (mut slip_cells, mut patch_cells) = (0usize, 0usize);
         for s in &sums {
-            for c in 0..3 {
-                out.q[c] += s.q[c] * da;
-                out.d_load[c] += s.d_load[c] * da;
-                for r in 0..3 {
-                    out.d_xi[r][c] += s.d_xi[r][c] * da;
-                }
-            }
-            out.slip_power_w += s.slip_work * da / hs;
-            slip_cells += s.slip_cells;
-            patch_cells += s.patch_cells;
+            tot.add(s, da, hs);
         }
+        let Totals {
+            mut out,
+            slip_cells,
+            patch_cells,
+        } = tot;
         out.mu = mu;
         out.slip_fraction = if patch_cells > 0 {
             slip_cells as f64 / patch_cells as f64

@@ -350,8 +350,9 @@ fn last_substep<const JAC: bool>(
 /// i, n): sub-steps 1 … m − 1 as `Flat`, the last fused with the sums; the last sub-step
 /// writes the final patch `[steps[m].lo, steps[m].hi]` straight into the new state's row
 /// `dst` and the projection factors g, r into `gr` (the sensitivity's row) or, without it,
-/// into `scr.trial[0]`, `scr.trial[1]`; no other cell of `dst`, `gr` is written. Returns the
-/// sums and [lo, hi, u0, u1], [u0, u1] the cells whose upstream neighbour was in the patch.
+/// into `scr.trial[0]`, `scr.trial[1]`; no other cell of `dst`, `gr` is written. Writes the
+/// sums into `sums` (a slot the caller reuses: no move of the sums per strip, §3.5 r) and
+/// returns [lo, hi, u0, u1], [u0, u1] the cells whose upstream neighbour was in the patch.
 /// The strip's constants are read from `scr.plan`, which strip 0 fills for all strips
 /// (`paths::plan_strips`): the strips are called in order, 0 first.
 ///
@@ -367,13 +368,14 @@ pub(super) fn strip_fused(
     dst: (&mut [f64], &mut [f64]),
     gr: Option<(&mut [f64], &mut [f64])>,
     scr: &mut Scratch,
-) -> (StripSums, [isize; 4]) {
+    sums: &mut StripSums,
+) -> [isize; 4] {
     #[cfg(target_arch = "x86_64")]
     if super::super::simd::avx2() {
         // SAFETY: the processor has AVX2 (checked at run time just above).
-        return unsafe { strip_fused_avx2(sh, j, src, dst, gr, scr) };
+        return unsafe { strip_fused_avx2(sh, j, src, dst, gr, scr, sums) };
     }
-    strip_fused_body(sh, j, src, dst, gr, scr)
+    strip_fused_body(sh, j, src, dst, gr, scr, sums)
 }
 
 /// [`strip_fused_body`] compiled with AVX2 (time_domain.md §3.5 j).
@@ -386,8 +388,9 @@ fn strip_fused_avx2(
     dst: (&mut [f64], &mut [f64]),
     gr: Option<(&mut [f64], &mut [f64])>,
     scr: &mut Scratch,
-) -> (StripSums, [isize; 4]) {
-    strip_fused_body(sh, j, src, dst, gr, scr)
+    sums: &mut StripSums,
+) -> [isize; 4] {
+    strip_fused_body(sh, j, src, dst, gr, scr, sums)
 }
 
 /// The body of [`strip_fused`], inlined into each of its two compilations.
@@ -399,7 +402,8 @@ fn strip_fused_body(
     dst: (&mut [f64], &mut [f64]),
     gr: Option<(&mut [f64], &mut [f64])>,
     scr: &mut Scratch,
-) -> (StripSums, [isize; 4]) {
+    sums: &mut StripSums,
+) -> [isize; 4] {
     let (m, dx, xs) = (sh.m, sh.dx, sh.xs);
     // the strip's constants, computed for all strips by strip 0 (paths::plan_strips, §3.5 p)
     if j == 0 {
@@ -445,7 +449,7 @@ fn strip_fused_body(
         Some((g, r)) => (g, r),
         None => (&mut gs[..], &mut tr[..]),
     };
-    let sums = if sh.jacobian {
+    *sums = if sh.jacobian {
         last_substep::<true>(sh, s, olo, ohi, eta, srcl, dst, gs, rs)
     } else {
         last_substep::<false>(sh, s, olo, ohi, eta, srcl, dst, gs, rs)
@@ -453,5 +457,5 @@ fn strip_fused_body(
     // the bulk range [u0, u1] of the last sub-step (Jacobian weight Δx m/2), as last_substep
     let u0 = s.lo.max(olo + 1).max(1);
     let u1 = s.hi.min(ohi + 1);
-    (sums, [s.lo, s.hi, u0, u1])
+    [s.lo, s.hi, u0, u1]
 }
