@@ -480,10 +480,19 @@ impl BulkShift {
 }
 
 impl Drop for Sensitivity {
-    /// The arrays g, r are kept per thread for the next evaluation's sensitivity
-    /// (time_domain.md §3.5 n).
+    /// The arrays g, r and the small vectors are kept per thread for the next evaluation's
+    /// sensitivity (time_domain.md §3.5 n, r).
     fn drop(&mut self) {
-        paths::spare::keep_factors(std::mem::take(&mut self.g), std::mem::take(&mut self.r));
+        use std::mem::take;
+        paths::spare::keep_factors(take(&mut self.g), take(&mut self.r));
+        // and its small vectors (§3.5 r)
+        paths::spare::keep_shift_vectors(
+            take(&mut self.xs),
+            take(&mut self.offs),
+            take(&mut self.ranges),
+            take(&mut self.patches),
+            take(&mut self.a_sub),
+        );
     }
 }
 

@@ -727,7 +727,10 @@ impl Law {
             semi_axes_m: [0, 1].map(|i| lerp(last.semi_axes_m[i], input.semi_axes_m[i], f)),
         };
         // Inputs at t_k = t_n + k h/m, k = 0 … m (the same expressions as the reference).
-        let ins: Vec<CreepInput> = (0..=m).map(|k| at(k as f64 / m as f64)).collect();
+        // (the small vectors kept per thread with their capacity, handed over empty: §3.5 r)
+        let mut vs = spare::vectors();
+        let mut ins = std::mem::take(&mut vs.ins);
+        ins.extend((0..=m).map(|k| at(k as f64 / m as f64)));
         if form == FastsimForm::Substeps
             || input.load_n <= 0.0
             || ins[1..]
@@ -771,33 +774,30 @@ impl Law {
         let hs = h / m as f64;
         // Per t_k what the strips share (time_domain.md §3.5 c, m): computed once per
         // evaluation, not per strip and sub-step.
-        let subs: Vec<SubStep> = ins
-            .iter()
-            .map(|new| {
-                let nxy = new.xi[0].hypot(new.xi[1]);
-                let (an, bn) = (new.semi_axes_m[0], new.semi_axes_m[1]);
-                let l = flexibilities(self, an, bn);
-                let muk = self.friction.mu(v * nxy).0;
-                let pz0 = 2.0 * new.load_n / (std::f64::consts::PI * an * bn);
-                SubStep {
-                    l,
-                    wx0: new.xi[0] / l.0,
-                    wy0: new.xi[1] / l.1,
-                    wy1: new.xi[2] / l.2,
-                    xis: new.xi[2],
-                    b: bn,
-                    mp: muk * pz0,
-                    c2: muk * pz0 / (an * an),
-                }
-            })
-            .collect();
+        let mut subs = std::mem::take(&mut vs.subs);
+        subs.extend(ins.iter().map(|new| {
+            let nxy = new.xi[0].hypot(new.xi[1]);
+            let (an, bn) = (new.semi_axes_m[0], new.semi_axes_m[1]);
+            let l = flexibilities(self, an, bn);
+            let muk = self.friction.mu(v * nxy).0;
+            let pz0 = 2.0 * new.load_n / (std::f64::consts::PI * an * bn);
+            SubStep {
+                l,
+                wx0: new.xi[0] / l.0,
+                wy0: new.xi[1] / l.1,
+                wy1: new.xi[2] / l.2,
+                xis: new.xi[2],
+                b: bn,
+                mp: muk * pz0,
+                c2: muk * pz0 / (an * an),
+            }
+        }));
         let fin = &ins[m];
         let xn = fin.xi;
         let nxy = xn[0].hypot(xn[1]);
         let (mu, dmu) = self.friction.mu(v * nxy);
-        let xs: Vec<f64> = (0..n)
-            .map(|i| (n as f64 / 2.0 - i as f64 - 0.5) * dx)
-            .collect();
+        let mut xs = std::mem::take(&mut vs.xs);
+        xs.extend((0..n).map(|i| (n as f64 / 2.0 - i as f64 - 0.5) * dx));
         let sh = Shared {
             ins: &ins,
             subs: &subs,
@@ -824,18 +824,20 @@ impl Law {
         };
         // What the state shift needs (time_domain.md §3.5 i): the strips' projection factors,
         // bulk ranges and patches (the evaluation's cell centres are moved in at the end).
-        let shift_data = |g: Vec<f64>,
-                          r: Vec<f64>,
-                          offs: Vec<usize>,
-                          ranges: Vec<[isize; 4]>,
-                          patches: Vec<[isize; 2]>| {
+        let mut a_sub = std::mem::take(&mut vs.a_sub);
+        let mut shift_data = |g: Vec<f64>,
+                              r: Vec<f64>,
+                              offs: Vec<usize>,
+                              ranges: Vec<[isize; 4]>,
+                              patches: Vec<[isize; 2]>| {
+            a_sub.extend(ins.iter().map(|i| i.semi_axes_m[0]));
             Sensitivity {
                 g,
                 r,
                 offs,
                 ranges,
                 patches,
-                a_sub: ins.iter().map(|i| i.semi_axes_m[0]).collect(),
+                a_sub: std::mem::take(&mut a_sub),
                 xs: Vec::new(),
                 input: *fin,
                 cells: n,
@@ -862,9 +864,9 @@ impl Law {
             } else {
                 (Vec::new(), Vec::new())
             };
-            let mut offs = Vec::with_capacity(if sensitivity { ny } else { 0 });
-            let mut ranges = Vec::with_capacity(if sensitivity { ny } else { 0 });
-            let mut patches = Vec::with_capacity(if sensitivity { ny * (m + 1) } else { 0 });
+            let mut offs = std::mem::take(&mut vs.offs);
+            let mut ranges = std::mem::take(&mut vs.ranges);
+            let mut patches = std::mem::take(&mut vs.patches);
             // the strips' sums added as each strip ends, into the totals in strip order
             // (the same additions in the same order as over a vector of them, §3.5 r)
             let mut su = StripSums::default();
@@ -889,6 +891,9 @@ impl Law {
             });
             st.tx = tx;
             st.ty = ty;
+            if let Some(d) = dirty {
+                spare::keep_dirty(d);
+            }
             if sensitivity {
                 sens = Some(shift_data(gv, rv, offs, ranges, patches));
             }
@@ -899,9 +904,9 @@ impl Law {
             // g, r strip-major over the whole grid (offset of strip j: j n + lo_j; only the
             // final patches are written and read).
             let (mut gv, mut rv) = spare::factors(n * ny);
-            let mut offs = Vec::with_capacity(ny);
-            let mut ranges = Vec::with_capacity(ny);
-            let mut patches = Vec::with_capacity(ny * (m + 1));
+            let mut offs = std::mem::take(&mut vs.offs);
+            let mut ranges = std::mem::take(&mut vs.ranges);
+            let mut patches = std::mem::take(&mut vs.patches);
             let mut sums = Vec::with_capacity(ny);
             with_scratch(n, m, |scr| {
                 for (j, (((tx, ty), g), r)) in st
@@ -972,9 +977,13 @@ impl Law {
         } else {
             0.0
         };
-        if let Some(sn) = sens.as_mut() {
-            sn.xs = xs;
+        vs.ins = ins;
+        vs.subs = subs;
+        match sens.as_mut() {
+            Some(sn) => sn.xs = xs,
+            None => vs.xs = xs,
         }
+        spare::keep_vectors(vs);
         Ok((out, st, sens))
     }
 }
