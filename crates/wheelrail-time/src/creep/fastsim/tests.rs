@@ -364,7 +364,8 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
 /// AVX2 test above (stick, partial and full slip, spin, falling friction, a growing patch, a
 /// loss of contact; Jacobian, sensitivity and shifted state, every third step without
 /// them) with every replaced state handed back (`Law::recycle`, its arrays reused by the next
-/// evaluation) and the kept g, r filled with NaN before they are reused, against the same
+/// evaluation), the kept g, r filled with NaN and garbage appended to the kept small vectors
+/// (§3.5 r) before they are reused, against the same
 /// sequence from zeroed arrays, bit for bit (`Fused` on 50 × 50, 7 × 9, 2 × 12 with m = 1,
 /// `Flat` on 50 × 50, whose states are not kept: its g, r only). A cell of a reused state not
 /// cleared, or a factor read before it is
@@ -404,6 +405,7 @@ fn reused_arrays_give_the_same_bits() {
                 if reuse {
                     law.recycle(old);
                     super::spare::poison_factors();
+                    super::spare::poison_vectors();
                     kept += 1;
                 }
                 if let LawState::Fastsim(f) = &st {
