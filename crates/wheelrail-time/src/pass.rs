@@ -805,6 +805,9 @@ impl Pass {
                 for i in 0..3 {
                     f[i] -= d[i];
                 }
+                // an iterate not committed: its state's arrays are reused by the next
+                // evaluation (time_domain.md §3.5 n, r; this call made it)
+                self.law.recycle(e.state);
             };
             let pgeo = self.contact.geometric_power(&e.kin, e.p, e.u, e.v);
             // Commit.
