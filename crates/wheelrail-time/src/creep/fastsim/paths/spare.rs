@@ -187,9 +187,15 @@ pub(super) fn clear_outside(tx: &mut [f64], ty: &mut [f64], d: [usize; 2], lo: i
     } else {
         (lo as usize, hi as usize + 1)
     };
+    // One or two cells each side: plain stores, not four calls of `memset` per strip
+    // (§3.5 r). The zero is passed through `black_box` (it is +0.0) so that the compiler
+    // does not turn the loop back into calls of `memset`.
+    let zero = std::hint::black_box(0.0);
     for r in [d0..lo.min(d1).max(d0), hi1.max(d0).min(d1)..d1] {
-        tx[r.clone()].fill(0.0);
-        ty[r].fill(0.0);
+        for (x, y) in tx[r.clone()].iter_mut().zip(&mut ty[r]) {
+            *x = zero;
+            *y = zero;
+        }
     }
 }
 
