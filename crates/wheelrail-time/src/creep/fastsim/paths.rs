@@ -333,16 +333,18 @@ thread_local! {
 }
 
 /// `f` with this thread's work buffers for `n` cells and `m` sub-steps (allocated only when
-/// the grid changes or on the first call).
+/// the grid changes or on the first call), used where they are kept (not moved out and back:
+/// §3.5 r); fresh buffers if they are in use (a nested call).
 fn with_scratch<R>(n: usize, m: usize, f: impl FnOnce(&mut Scratch) -> R) -> R {
-    let kept = SCRATCH.with(|c| c.borrow_mut().take());
-    let mut scr = match kept {
-        Some(s) if s.fits(n, m) => s,
-        _ => Scratch::new(n, m),
-    };
-    let r = f(&mut scr);
-    SCRATCH.with(|c| *c.borrow_mut() = Some(scr));
-    r
+    SCRATCH.with(|c| match c.try_borrow_mut() {
+        Ok(mut slot) => {
+            if slot.as_ref().is_some_and(|s| !s.fits(n, m)) {
+                *slot = None;
+            }
+            f(slot.get_or_insert_with(|| Scratch::new(n, m)))
+        }
+        Err(_) => f(&mut Scratch::new(n, m)),
+    })
 }
 
 /// One strip j over the m sub-steps from the state at t_n (`src`) into the state at
