@@ -869,27 +869,24 @@ impl Law {
             let mut offs = std::mem::take(&mut vs.offs);
             let mut ranges = std::mem::take(&mut vs.ranges);
             let mut patches = std::mem::take(&mut vs.patches);
-            // the strips' sums added as each strip ends, into the totals in strip order
-            // (the same additions in the same order as over a vector of them, §3.5 r)
-            let mut su = StripSums::default();
             with_scratch(n, m, |scr| {
-                let rows = tx.chunks_mut(n).zip(ty.chunks_mut(n)).enumerate();
-                let mut grs = gv.chunks_mut(n).zip(rv.chunks_mut(n));
-                for (j, (txr, tyr)) in rows {
-                    let gr = grs.next();
-                    let dst = (&mut *txr, &mut *tyr);
-                    let r = fused::strip_fused(&sh, j, src(j), dst, gr, scr, &mut su);
-                    let [lo, hi, ..] = r;
-                    if let Some(d) = &dirty {
-                        spare::clear_outside(txr, tyr, d[j], lo, hi);
-                    }
-                    if sensitivity {
-                        offs.push(j * n + lo.max(0) as usize);
-                        let plan = &scr.plan.steps[j * (m + 1)..(j + 1) * (m + 1)];
-                        ranges.push(record_patches(plan, &mut patches));
-                    }
-                    tot.add(&su, da, hs);
-                }
+                let strips = fused::Strips {
+                    sh: &sh,
+                    src: (&src_state.tx, &src_state.ty),
+                    tx: &mut tx,
+                    ty: &mut ty,
+                    gv: &mut gv,
+                    rv: &mut rv,
+                    dirty: dirty.as_deref(),
+                    sensitivity,
+                    offs: &mut offs,
+                    ranges: &mut ranges,
+                    patches: &mut patches,
+                    tot: &mut tot,
+                    da,
+                    hs,
+                };
+                fused::strips(strips, scr);
             });
             st.tx = tx;
             st.ty = ty;

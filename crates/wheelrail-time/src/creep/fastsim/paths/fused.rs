@@ -5,7 +5,9 @@
 //! construction) and, on request, the per-cell projection factor kept for the state shift of
 //! the single evaluation (§4.1).
 
-use super::{plan_strips, sweep_strip, Scratch, Shared, StripStep, StripSums};
+use super::{
+    plan_strips, record_patches, spare, sweep_strip, Scratch, Shared, StripStep, StripSums, Totals,
+};
 
 /// The projection factor recorded for a cell in stick (a slipping cell records g ∈ [0, 1]).
 pub(in crate::creep) const STICK: f64 = -1.0;
@@ -356,12 +358,13 @@ fn last_substep<const JAC: bool>(
 /// The strip's constants are read from `scr.plan`, which strip 0 fills for all strips
 /// (`paths::plan_strips`): the strips are called in order, 0 first.
 ///
-/// Dispatch (time_domain.md §3.5 j): the same source compiled twice, with AVX2 (four cells
-/// per instruction) where the processor has it and for the baseline target otherwise; no
+/// The baseline compilation; the AVX2 one is [`strip_fused_avx2`] (time_domain.md §3.5 j):
+/// the same source compiled twice, with AVX2 (four cells per instruction) where the processor
+/// has it and for the baseline target otherwise, chosen once per evaluation ([`strips`]); no
 /// fused multiply–add is written and Rust does not contract, so both give the same bits
 /// (tested).
 #[inline(never)]
-pub(super) fn strip_fused(
+fn strip_fused(
     sh: &Shared,
     j: usize,
     src: (&[f64], &[f64]),
@@ -370,17 +373,14 @@ pub(super) fn strip_fused(
     scr: &mut Scratch,
     sums: &mut StripSums,
 ) -> [isize; 4] {
-    #[cfg(target_arch = "x86_64")]
-    if super::super::simd::avx2() {
-        // SAFETY: the processor has AVX2 (checked at run time just above).
-        return unsafe { strip_fused_avx2(sh, j, src, dst, gr, scr, sums) };
-    }
     strip_fused_body(sh, j, src, dst, gr, scr, sums)
 }
 
-/// [`strip_fused_body`] compiled with AVX2 (time_domain.md §3.5 j).
+/// [`strip_fused_body`] compiled with AVX2 (time_domain.md §3.5 j), called by
+/// [`strips_avx2`] (not inlined: a name for the profiler, as [`strip_fused`]).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
+#[inline(never)]
 fn strip_fused_avx2(
     sh: &Shared,
     j: usize,
@@ -458,4 +458,87 @@ fn strip_fused_body(
     let u0 = s.lo.max(olo + 1).max(1);
     let u1 = s.hi.min(ohi + 1);
     [s.lo, s.hi, u0, u1]
+}
+
+/// What the strip loop of one `Fused` evaluation reads and writes (time_domain.md §3.5 i, n,
+/// r): the state at t_n (all strips), the new state's rows and g, r (the sensitivity's, or
+/// empty), the kept state's possibly non-zero ranges, the sensitivity's offsets, ranges and
+/// patches, and the totals with the cell area and the sub-step.
+pub(super) struct Strips<'a, 'b> {
+    pub(super) sh: &'a Shared<'b>,
+    pub(super) src: (&'a [f64], &'a [f64]),
+    pub(super) tx: &'a mut [f64],
+    pub(super) ty: &'a mut [f64],
+    pub(super) gv: &'a mut [f64],
+    pub(super) rv: &'a mut [f64],
+    pub(super) dirty: Option<&'a [[usize; 2]]>,
+    pub(super) sensitivity: bool,
+    pub(super) offs: &'a mut Vec<usize>,
+    pub(super) ranges: &'a mut Vec<[isize; 4]>,
+    pub(super) patches: &'a mut Vec<[isize; 2]>,
+    pub(super) tot: &'a mut Totals,
+    pub(super) da: f64,
+    pub(super) hs: f64,
+}
+
+/// The strip loop with `$strip` the strip function of one compilation: each strip's last
+/// sub-step writes its final patch into the new state's row (the kept state's cells outside it
+/// cleared), its g, r into the sensitivity's row; its sums go to one slot and are added to the
+/// totals in strip order as it ends (§3.5 r).
+macro_rules! strip_loop {
+    ($a:ident, $scr:ident, $strip:ident) => {{
+        let Strips {
+            sh,
+            src,
+            tx,
+            ty,
+            gv,
+            rv,
+            dirty,
+            sensitivity,
+            offs,
+            ranges,
+            patches,
+            tot,
+            da,
+            hs,
+        } = $a;
+        let (n, m) = (sh.n, sh.m);
+        let mut su = StripSums::default();
+        let rows = tx.chunks_mut(n).zip(ty.chunks_mut(n)).enumerate();
+        let mut grs = gv.chunks_mut(n).zip(rv.chunks_mut(n));
+        for (j, (txr, tyr)) in rows {
+            let gr = grs.next();
+            let srcj = (&src.0[j * n..(j + 1) * n], &src.1[j * n..(j + 1) * n]);
+            let r = $strip(sh, j, srcj, (&mut *txr, &mut *tyr), gr, $scr, &mut su);
+            let [lo, hi, ..] = r;
+            if let Some(d) = dirty {
+                spare::clear_outside(txr, tyr, d[j], lo, hi);
+            }
+            if sensitivity {
+                offs.push(j * n + lo.max(0) as usize);
+                let plan = &$scr.plan.steps[j * (m + 1)..(j + 1) * (m + 1)];
+                ranges.push(record_patches(plan, patches));
+            }
+            tot.add(&su, da, hs);
+        }
+    }};
+}
+
+/// The strips of one `Fused` evaluation, the compilation of [`strip_fused_body`] chosen once
+/// per evaluation, not per strip (time_domain.md §3.5 j, r).
+pub(super) fn strips(a: Strips, scr: &mut Scratch) {
+    #[cfg(target_arch = "x86_64")]
+    if super::super::simd::avx2() {
+        // SAFETY: the processor has AVX2 (checked at run time just above).
+        return unsafe { strips_avx2(a, scr) };
+    }
+    strip_loop!(a, scr, strip_fused)
+}
+
+/// The strip loop compiled with AVX2, calling [`strip_fused_avx2`].
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn strips_avx2(a: Strips, scr: &mut Scratch) {
+    strip_loop!(a, scr, strip_fused_avx2)
 }
