@@ -393,7 +393,9 @@ struct LoadTerm {
 
 impl LoadTerm {
     /// `rad[c]` for the cell centres `xs[c]` (branch-free, it vectorises), in its AVX2
-    /// compilation where the processor has it (time_domain.md §3.5 j; the same bits).
+    /// compilation where the processor has it (time_domain.md §3.5 j; the same bits);
+    /// inlined into the strip loop of the shift (§3.5 s).
+    #[inline(always)]
     fn run(&self, xs: &[f64], rad: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]
         if simd::avx2() {
@@ -435,7 +437,8 @@ struct BulkShift {
 impl BulkShift {
     /// The shift of the cells (tx, ty) at `xs` with factors `gs`, `rs` and radial factors
     /// `rad` (branch-free, it vectorises), in its AVX2 compilation where the processor has
-    /// it (time_domain.md §3.5 j; the same bits).
+    /// it (time_domain.md §3.5 j; the same bits); inlined into the strip loop (§3.5 s).
+    #[inline(always)]
     fn run(&self, xs: &[f64], rad: &[f64], tx: &mut [f64], ty: &mut [f64], gr: (&[f64], &[f64])) {
         #[cfg(target_arch = "x86_64")]
         if simd::avx2() {
@@ -597,7 +600,7 @@ impl Law {
             };
             [kf, hdx * kf, w_old]
         }));
-        let wk = &wk[..];
+        let wk = &wk[..=m];
         let gx: f64 = (1..=m)
             .map(|k| {
                 let (kf, q) = (k as f64 / m as f64, (m - k) as f64);
@@ -615,11 +618,9 @@ impl Law {
         // strip when its patches are the same (time_domain.md §3.5 q)
         let mut walk_key: Option<(u64, [isize; 4], usize)> = None;
         // the strips in the order 0, ny − 1, 1, ny − 2, … (each writes only its own row)
-        let order = (0..ny.div_ceil(2)).flat_map(|j| {
-            let jm = ny - 1 - j;
-            std::iter::once(j).chain((jm != j).then_some(jm))
-        });
-        for j in order {
+        // (position q of the order: strip q/2 for q even, ny − 1 − q/2 for q odd; §3.5 s)
+        for q in 0..ny {
+            let j = if q % 2 == 0 { q / 2 } else { ny - 1 - q / 2 };
             let r = &sens.ranges[j];
             let entry_at = |i: isize| entry(j, i);
             let [lo, hi, b0, b1] = *r;
@@ -631,7 +632,6 @@ impl Law {
             let row = j * n;
             let root = (1.0 - eta * eta).sqrt();
             let patch = &sens.patches[j * (m + 1)..(j + 1) * (m + 1)];
-            let inside = |k: usize, c: isize| c >= patch[k][0] && c <= patch[k][1];
             // Paths in the patch at every t_k (c_k = i − (m − k) ∈ patch_k, [b0, b1] from the
             // evaluation): F = Δx m/2, X = F x + G (the increments at the upstream positions
             // x + (m − k)Δx).
@@ -686,15 +686,14 @@ impl Law {
                     for i in a..b {
                         let (mut f, mut fx) = (0.0, 0.0);
                         let mut c = i;
-                        let mut k = m;
-                        while k > 0 {
+                        for k in (1..=m).rev() {
                             let x = xs[c as usize];
                             let [kf, w_new, w_old] = wk[k];
-                            if c >= 1 && inside(k - 1, c - 1) {
+                            let [plo, phi] = patch[k - 1];
+                            if c >= 1 && c > plo && c - 1 <= phi {
                                 f += w_new + w_old;
                                 fx += w_new * x + w_old * (x + dx);
                                 c -= 1;
-                                k -= 1;
                             } else {
                                 let len = sens.a_sub[k] * root - x;
                                 f += len * kf;
