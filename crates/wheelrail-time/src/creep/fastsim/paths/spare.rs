@@ -192,9 +192,11 @@ pub(super) fn clear_outside(tx: &mut [f64], ty: &mut [f64], d: [usize; 2], lo: i
     // does not turn the loop back into calls of `memset`.
     let zero = std::hint::black_box(0.0);
     for r in [d0..lo.min(d1).max(d0), hi1.max(d0).min(d1)..d1] {
-        for (x, y) in tx[r.clone()].iter_mut().zip(&mut ty[r]) {
-            *x = zero;
-            *y = zero;
+        let (xs, ys) = (&mut tx[r.clone()], &mut ty[r]);
+        // (an index loop: fewer instructions than a zip of the two slices, §3.5 s)
+        for i in 0..xs.len().min(ys.len()) {
+            xs[i] = zero;
+            ys[i] = zero;
         }
     }
 }
