@@ -36,6 +36,30 @@ struct StripStep {
     hi: isize,
 }
 
+/// The traction bound μ p_z = max(c0 − c2 x², 0) at the cell centre x (Pa), c0 = μ p_z0 (1 − η²),
+/// c2 = μ p_z0/a²: the simplified theory's parabolic pressure (time_domain.md §3.5 c, m). The one
+/// place of this formula for every form but the reference `Substeps`, which keeps its own.
+#[inline(always)]
+fn bound_at(c0: f64, c2: f64, x: f64) -> f64 {
+    (c0 - c2 * (x * x)).max(0.0)
+}
+
+impl StripStep {
+    /// The bound of [`bound_at`] at x at this sub-step's time t_k (Pa).
+    #[inline(always)]
+    fn bound(&self, x: f64) -> f64 {
+        bound_at(self.c0, self.c2, x)
+    }
+
+    /// The trial traction of a cell that enters the patch in this sub-step, centre x:
+    /// τ = −(a_j − x) w_new (Pa; time_domain.md §3.5 c).
+    #[inline(always)]
+    fn entry_trial(&self, x: f64) -> (f64, f64) {
+        let len = self.ajn - x;
+        (-len * self.wxn, -len * (self.wy0n + self.wy1n * x))
+    }
+}
+
 /// The projection of §3.5 c: τ_trial if |τ_trial| ≤ bound, else bound τ_trial/|τ_trial|
 /// (|τ_trial| > bound ≥ 0 there, so the division is safe).
 #[inline(always)]
@@ -86,7 +110,7 @@ fn stay<const FLAT: bool>(
     let cell = |x: f64, ux: f64, uy: f64| {
         let ttx = ux - sx;
         let tty = uy - (ay + by * x);
-        let bound = (c0 - c2 * (x * x)).max(0.0);
+        let bound = bound_at(c0, c2, x);
         let (px, py) = if FLAT {
             project_flat(ttx, tty, bound)
         } else {
@@ -128,10 +152,8 @@ fn sweep_entry(
     last: bool,
 ) {
     let x = xs[c];
-    let len = s.ajn - x;
-    let (ttx, tty) = (-len * s.wxn, -len * (s.wy0n + s.wy1n * x));
-    let bound = (s.c0 - s.c2 * (x * x)).max(0.0);
-    let (fx, fy) = project(ttx, tty, bound);
+    let (ttx, tty) = s.entry_trial(x);
+    let (fx, fy) = project(ttx, tty, s.bound(x));
     dst.0[c] = fx;
     dst.1[c] = fy;
     if last {
@@ -564,7 +586,7 @@ fn strip_sums(
     let (txs, tys, xcs) = (&trx[lo..=hi], &try_[lo..=hi], &xs[lo..=hi]);
     let (c0, c2) = (s.c0, s.c2);
     let cell = |fx: f64, fy: f64, ttx: f64, tty: f64, x: f64| {
-        let bound = (c0 - c2 * (x * x)).max(0.0);
+        let bound = bound_at(c0, c2, x);
         let slip = ttx * ttx + tty * tty > bound * bound;
         let w = fx * l1n * (ttx - fx) + fy * l2n * (tty - fy);
         ([fx, fy, x * fy, w], slip as usize)
@@ -603,7 +625,7 @@ fn strip_sums(
     let (il1, il2, il3, ip) = (1.0 / l1n, 1.0 / l2n, 1.0 / l3n, 1.0 / sh.p);
     for c in jac_cells {
         let (fx, fy, ttx, tty, x) = (fxs[c], fys[c], txs[c], tys[c], xcs[c]);
-        let bound = (c0 - c2 * (x * x)).max(0.0);
+        let bound = bound_at(c0, c2, x);
         let t2 = ttx * ttx + tty * tty;
         let slip = t2 > bound * bound;
         // ∂τ_trial/∂ξ_{n+1}: −F ∂w/∂ξ, F = Δx m/2 (stick through the step) or the

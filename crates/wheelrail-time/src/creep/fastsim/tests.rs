@@ -68,6 +68,34 @@ fn bit_step(
     (s, sens)
 }
 
+/// One case of the bit-for-bit tests: the law on the reference model with an `nx` × `ny` grid,
+/// friction μ (falling or not) and `form`, and the input history of [`bit_history_input`] at
+/// the Hertz half-axes of P0.
+fn bit_case(
+    nx: usize,
+    ny: usize,
+    mu: f64,
+    falling: bool,
+    form: FastsimForm,
+) -> (Law, impl Fn(usize, f64) -> CreepInput) {
+    let m = Model::reference();
+    let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
+    let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
+    let friction = test_friction(mu, falling);
+    let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
+    law.fastsim_form = form;
+    (law, move |t: usize, d: f64| {
+        bit_history_input(t, d, (a0, b0))
+    })
+}
+
+/// Two bit records equal in length and in every bit (the first difference named).
+fn assert_same_bits(a: &[u64], b: &[u64], case: &str) {
+    assert_eq!(a.len(), b.len(), "{case}: lengths");
+    let first = a.iter().zip(b).position(|(x, y)| x != y);
+    assert!(first.is_none(), "{case}: first difference at {first:?}");
+}
+
 /// Largest difference of two slices relative to the largest entry of `b`.
 fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
     let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);
@@ -316,9 +344,6 @@ fn the_state_shift_is_the_linearised_law() {
 /// take the baseline (the test then checks nothing beyond determinism).
 #[test]
 fn avx2_and_baseline_compilations_give_the_same_bits() {
-    let m = Model::reference();
-    let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
-    let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
     #[cfg(target_arch = "x86_64")]
     eprintln!("AVX2: {}", std::arch::is_x86_feature_detected!("avx2"));
     for (nx, ny, mu, falling, form) in [
@@ -328,11 +353,8 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
         (50, 50, 0.3, false, FastsimForm::Flat),
         (7, 9, 0.3, true, FastsimForm::Flat),
     ] {
-        let friction = test_friction(mu, falling);
-        let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
-        law.fastsim_form = form;
+        let (law, inp) = bit_case(nx, ny, mu, falling, form);
         let h = 1e-5;
-        let inp = |t: usize, d: f64| bit_history_input(t, d, (a0, b0));
         let run = |baseline: bool| {
             super::simd::BASELINE.with(|b| b.set(baseline));
             let (_, mut st) = law.steady(&inp(0, 0.0), h).unwrap();
@@ -351,12 +373,7 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
             bits
         };
         let (fast, base) = (run(false), run(true));
-        assert_eq!(fast.len(), base.len());
-        let first = fast.iter().zip(&base).position(|(a, b)| a != b);
-        assert!(
-            first.is_none(),
-            "{form:?} nx {nx} ny {ny}: first difference at {first:?}"
-        );
+        assert_same_bits(&fast, &base, &format!("{form:?} nx {nx} ny {ny}"));
     }
 }
 
@@ -372,20 +389,14 @@ fn avx2_and_baseline_compilations_give_the_same_bits() {
 /// written, shows as a difference.
 #[test]
 fn reused_arrays_give_the_same_bits() {
-    let m = Model::reference();
-    let ls = LowSpinLaw::single_point(&m, &SteadyGeometry::of(&m).unwrap()).unwrap();
-    let (a0, b0) = (ls.hertz.a_m, ls.hertz.b_m);
     for (nx, ny, mu, falling, form) in [
         (50, 50, 0.3, false, FastsimForm::Fused),
         (7, 9, 0.3, true, FastsimForm::Fused),
         (2, 12, 1e3, false, FastsimForm::Fused),
         (50, 50, 0.3, false, FastsimForm::Flat),
     ] {
-        let friction = test_friction(mu, falling);
-        let mut law = Law::new(&m, LawKind::Fastsim { nx, ny }, friction, ls.hertz.g).unwrap();
-        law.fastsim_form = form;
+        let (law, inp) = bit_case(nx, ny, mu, falling, form);
         let h = 1e-5;
-        let inp = |t: usize, d: f64| bit_history_input(t, d, (a0, b0));
         let run = |reuse: bool| {
             super::spare::forget();
             let (_, mut st) = law.steady(&inp(0, 0.0), h).unwrap();
@@ -416,11 +427,6 @@ fn reused_arrays_give_the_same_bits() {
         };
         let ((fresh, _), (reused, kept)) = (run(false), run(true));
         assert_eq!(kept, 59);
-        assert_eq!(fresh.len(), reused.len());
-        let first = fresh.iter().zip(&reused).position(|(a, b)| a != b);
-        assert!(
-            first.is_none(),
-            "{form:?} nx {nx} ny {ny}: first difference at {first:?}"
-        );
+        assert_same_bits(&fresh, &reused, &format!("{form:?} nx {nx} ny {ny}"));
     }
 }

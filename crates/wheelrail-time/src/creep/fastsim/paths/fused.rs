@@ -6,7 +6,8 @@
 //! the single evaluation (§4.1).
 
 use super::{
-    plan_strips, record_patches, spare, sweep_strip, Scratch, Shared, StripStep, StripSums, Totals,
+    bound_at, plan_strips, record_patches, spare, sweep_strip, Scratch, Shared, StripStep,
+    StripSums, Totals,
 };
 
 /// The projection factor recorded for a cell in stick (a slipping cell records g ∈ [0, 1]).
@@ -50,9 +51,8 @@ fn entry(
     (gs, rs): (&mut [f64], &mut [f64]),
 ) {
     let x = xs[c];
-    let len = s.ajn - x;
-    let bound = (s.c0 - s.c2 * (x * x)).max(0.0);
-    let (px, py, g, r) = project_g(-len * s.wxn, -len * (s.wy0n + s.wy1n * x), bound);
+    let (ttx, tty) = s.entry_trial(x);
+    let (px, py, g, r) = project_g(ttx, tty, s.bound(x));
     fx[c] = px;
     fy[c] = py;
     gs[c] = g;
@@ -80,7 +80,7 @@ fn bulk(
     let (gs, rs) = (&mut gs[..n], &mut rs[..n]);
     for c in 0..n {
         let x = xs[c];
-        let bound = (c0 - c2 * (x * x)).max(0.0);
+        let bound = bound_at(c0, c2, x);
         let (px, py, g, r) = project_g(ux[c] - sx, uy[c] - (ay + by * x), bound);
         fx[c] = px;
         fy[c] = py;

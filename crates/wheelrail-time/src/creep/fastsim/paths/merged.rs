@@ -64,17 +64,15 @@ pub(super) fn strip_merged(
         let s = &steps[k0 + 1];
         let c = (i - (mi - (k0 + 1) as isize)) as usize;
         let x = xs[c];
-        let len = s.ajn - x;
-        let (mut ttx, mut tty) = (-len * s.wxn, -len * (s.wy0n + s.wy1n * x));
-        let bound = |s: &super::StripStep, x: f64| (s.c0 - s.c2 * (x * x)).max(0.0);
-        let (mut tx, mut ty) = project(ttx, tty, bound(s, x));
+        let (mut ttx, mut tty) = s.entry_trial(x);
+        let (mut tx, mut ty) = project(ttx, tty, s.bound(x));
         for k in k0 + 2..=m {
             let s = &steps[k];
             let c = (i - (mi - k as isize)) as usize;
             let x = xs[c];
             ttx = tx - s.sx;
             tty = ty - hdx * (s.wy0o + s.wy1o * (x + dx) + s.wy0n + s.wy1n * x);
-            (tx, ty) = project(ttx, tty, bound(s, x));
+            (tx, ty) = project(ttx, tty, s.bound(x));
         }
         let iu = i as usize;
         fx[iu] = tx;
@@ -107,7 +105,7 @@ pub(super) fn strip_merged(
         // reference's; the others are in stick through the step (time_domain.md §3.5 h).
         for i in a..b {
             let x = xs[i];
-            let bd = (s.c0 - s.c2 * (x * x)).max(0.0) * NEAR_BOUND;
+            let bd = s.bound(x) * NEAR_BOUND;
             if trx[i] * trx[i] + try_[i] * try_[i] <= bd * bd {
                 continue;
             }
