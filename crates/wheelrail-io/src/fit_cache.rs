@@ -135,11 +135,12 @@ pub fn join(mut shape: Value, numbers: &[f64]) -> Option<Value> {
 fn load(path: &Path, fp: u64, model: &Model) -> Option<RailFit> {
     let (shape, numbers) = MOVING.read(path, KIND, fp)?;
     let fit: RailFit = serde_json::from_value(join(shape, &numbers)?).ok()?;
-    let spacing_ok = fit
-        .moving
-        .as_ref()
-        .is_some_and(|m| m.spacing_m.to_bits() == model.layout.spacing_m.to_bits());
-    spacing_ok.then_some(fit)
+    // the spacing of this deck, and the shape the realisation needs (a file of the right
+    // fingerprint and checksum but another shape is refit, not trusted)
+    let usable = fit.moving.as_ref().is_some_and(|m| {
+        m.spacing_m.to_bits() == model.layout.spacing_m.to_bits() && m.check().is_ok()
+    });
+    usable.then_some(fit)
 }
 
 fn store(path: &Path, fp: u64, fit: &RailFit) -> bool {

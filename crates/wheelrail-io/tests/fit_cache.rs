@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use wheelrail::params::SupportLayout;
 use wheelrail::Model;
-use wheelrail_io::fit_cache::{fingerprint, rail_fit_in, split, FitSource, KIND};
+use wheelrail_io::fit_cache::{fingerprint, rail_fit_in, split, FitSource, KIND, MOVING};
 use wheelrail_time::moving::{MovingFitOptions, MODEL_VERSION};
 use wheelrail_time::rail::{RailFit, RailFitOptions};
 
@@ -121,6 +121,18 @@ fn first_run_fits_second_loads_bad_files_refit() {
     );
     std::fs::write(&file, foreign).unwrap();
     assert_eq!(run(&m, &dir).1, fitted, "foreign fingerprint trusted");
+    // 7. a file of the right fingerprint and a valid checksum whose fit has another shape
+    // (a column's series one coefficient short, moving_green.md eq. 2.6): refit, not trusted
+    let mut short = a.clone();
+    let mf = short.moving.as_deref_mut().unwrap();
+    mf.vertical[0][0].coefficients.pop();
+    assert!(mf.check().is_err());
+    let (shape, numbers) = split(serde_json::to_value(&short).unwrap()).unwrap();
+    MOVING.write(&file, KIND, fp, shape, &numbers).unwrap();
+    let (d, src) = run(&m, &dir);
+    assert_eq!(src, fitted, "malformed fit trusted");
+    assert_eq!(bits(&d), bits(&a));
+    assert_eq!(run(&m, &dir).1, FitSource::Loaded);
     // the continuous track is not cached (its fit is cheap)
     let (_, src) = rail_fit_in(&Model::reference(), o, mo, Some(&dir)).unwrap();
     assert_eq!(

@@ -208,7 +208,8 @@ impl Pass {
     /// Prepare a pass of `model` over `roughness` with the rail `fit` (time_domain.md §4).
     ///
     /// Errors: step too large for `resolve_hz` and the roughness (§4.2), wavelength below 2πa
-    /// (§5), invalid options, core errors.
+    /// (§5), invalid options, a hand-made moving fit that fails [`crate::moving::MovingFit::check`],
+    /// core errors.
     pub fn new(
         model: &Model,
         fit: &RailFit,
@@ -281,6 +282,9 @@ impl Pass {
             .unwrap_or(Friction::Constant(model.operating.friction));
         let mut law = Law::new(model, o.law, friction, contact.hertz.g)?;
         law.fastsim_form = o.fastsim_form;
+        if let Some(m) = fit.moving.as_deref() {
+            m.check()?;
+        }
         let mut stepper = RailStepper::new(fit, step_s);
         let steady_kin = contact.kinematics([0.0; 3], 0.0, 0.0);
         let creep = contact.creepages(&steady_kin, [0.0; 3]);

@@ -572,3 +572,71 @@ fn a_state_of_another_shape_is_refused() {
     };
     let _ = st.free_at(&wrong, [0.0; 3], 0.0, 1e-3);
 }
+
+#[test]
+fn a_malformed_moving_fit_is_refused_by_check_and_by_the_pass() {
+    // moving_green.md §2.3–2.4: the realisation zips the poles with their column groups and
+    // reads 2·(positions/2) + 1 coefficients per column; a fit of another shape would lose
+    // columns silently in a release build. `MovingFit::check` names the broken count, and
+    // `Pass::new` refuses such a fit with that error.
+    let good = closed_form_fit(&closed_form_columns());
+    let m = good.moving.as_deref().expect("a moving fit");
+    assert!(m.check().is_ok(), "{:?}", m.check());
+    let want = 2 * (m.options.positions / 2) + 1;
+    assert_eq!(m.vertical[0][0].coefficients.len(), want);
+
+    // one group fewer than poles
+    let mut groups = m.clone();
+    groups.vertical.pop();
+    match groups.check() {
+        Err(wheelrail_time::Error::InvalidParameter {
+            name,
+            value,
+            allowed,
+        }) => {
+            assert!(name.contains("vertical column groups"), "{name}");
+            assert_eq!(value as usize, m.vertical.len() - 1);
+            assert!(
+                allowed.starts_with(&m.vertical_poles.len().to_string()),
+                "{allowed}"
+            );
+        }
+        other => panic!("not refused: {other:?}"),
+    }
+    // a column's series one coefficient short
+    let mut series = m.clone();
+    series.vertical[0][0].coefficients.pop();
+    match series.check() {
+        Err(wheelrail_time::Error::InvalidParameter {
+            name,
+            value,
+            allowed,
+        }) => {
+            assert!(name.contains("coefficients"), "{name}");
+            assert_eq!(value as usize, want - 1);
+            assert!(allowed.starts_with(&want.to_string()), "{allowed}");
+        }
+        other => panic!("not refused: {other:?}"),
+    }
+
+    // the pass refuses the broken fit before it realises it
+    let mut fit = good.clone();
+    fit.moving = Some(Box::new(series));
+    let model = wheelrail::Model::reference();
+    let pass = wheelrail_time::pass::Pass::new(
+        &model,
+        &fit,
+        wheelrail_time::roughness::Roughness::Smooth,
+        wheelrail_time::pass::PassOptions {
+            duration_s: 1e-3,
+            ..Default::default()
+        },
+    );
+    assert!(
+        matches!(
+            pass,
+            Err(wheelrail_time::Error::InvalidParameter { name, .. }) if name.contains("coefficients")
+        ),
+        "malformed moving fit accepted by Pass::new"
+    );
+}

@@ -489,6 +489,53 @@ impl MovingFit {
         self.options.positions / 2
     }
 
+    /// Whether the fit has the shape its realisation needs (moving_green.md §2.3–2.4): one
+    /// group of columns per pole, vertical and lateral, and every column's series with
+    /// `positions + 1` coefficients (m = −N_x/2 ..= N_x/2, eq. 2.6), as [`fit_discrete`] makes
+    /// it. A hand-made or edited fit that breaks it would otherwise lose columns silently.
+    ///
+    /// Errors: [`Error::InvalidParameter`] naming the first broken count, its value and the
+    /// count it must have.
+    pub fn check(&self) -> Result<()> {
+        let groups = [
+            (
+                "moving fit: vertical column groups",
+                self.vertical.len(),
+                self.vertical_poles.len(),
+            ),
+            (
+                "moving fit: lateral column groups",
+                self.lateral.len(),
+                self.lateral_poles.len(),
+            ),
+        ];
+        for (name, n, poles) in groups {
+            if n != poles {
+                return Err(Error::InvalidParameter {
+                    name,
+                    value: n as f64,
+                    allowed: format!("{poles} (one group per pole)"),
+                });
+            }
+        }
+        let want = 2 * self.harmonics() + 1;
+        let bad = self
+            .vertical
+            .iter()
+            .chain(self.lateral.iter())
+            .flatten()
+            .map(|c| c.coefficients.len())
+            .find(|&n| n != want);
+        match bad {
+            Some(n) => Err(Error::InvalidParameter {
+                name: "moving fit: coefficients of a column's series",
+                value: n as f64,
+                allowed: format!("{want} (positions + 1, moving_green.md eq. 2.6)"),
+            }),
+            None => Ok(()),
+        }
+    }
+
     /// Residues at rail position `x_m` (m): vertical r33 per pole, lateral (r22, r24, r44)
     /// per pole, through the factorised interpolant (eqs 2.5–2.6).
     pub fn residues_at(&self, x_m: f64) -> (Vec<C>, Vec<[C; 3]>) {

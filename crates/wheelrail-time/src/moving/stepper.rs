@@ -84,24 +84,15 @@ impl MovingStepper {
     /// Realisation of `fit` for step `h_s` (s); static load zero until
     /// [`MovingStepper::set_static_load`].
     ///
-    /// `fit` must hold one group of columns per pole and every column's series with
-    /// `positions + 1` coefficients (m = −N_x/2 ..= N_x/2, eq. 2.6), as
-    /// [`crate::moving::fit_discrete`] makes it (checked in debug builds: a hand-made fit that
-    /// breaks it would otherwise lose columns silently).
+    /// `fit` must pass [`MovingFit::check`] (one group of columns per pole, every column's
+    /// series with `positions + 1` coefficients, as [`crate::moving::fit_discrete`] makes it);
+    /// [`crate::pass::Pass::new`] checks it and refuses a fit that does not. Checked here in
+    /// debug builds only.
     pub fn new(fit: &MovingFit, h_s: f64) -> Self {
-        debug_assert_eq!(
-            fit.vertical_poles.len(),
-            fit.vertical.len(),
-            "vertical groups"
-        );
-        debug_assert_eq!(fit.lateral_poles.len(), fit.lateral.len(), "lateral groups");
         debug_assert!(
-            fit.vertical
-                .iter()
-                .chain(fit.lateral.iter())
-                .flatten()
-                .all(|c| c.coefficients.len() == 2 * fit.harmonics() + 1),
-            "series of positions + 1 coefficients"
+            fit.check().is_ok(),
+            "malformed moving fit: {:?}",
+            fit.check()
         );
         let expand = |poles: &[C], cols: &[Vec<Column>]| -> Vec<MPole> {
             mpoles(poles, h_s)
