@@ -588,36 +588,16 @@ fn a_malformed_moving_fit_is_refused_by_check_and_by_the_pass() {
     // one group fewer than poles
     let mut groups = m.clone();
     groups.vertical.pop();
-    match groups.check() {
-        Err(wheelrail_time::Error::InvalidParameter {
-            name,
-            value,
-            allowed,
-        }) => {
-            assert!(name.contains("vertical column groups"), "{name}");
-            assert_eq!(value as usize, m.vertical.len() - 1);
-            assert!(
-                allowed.starts_with(&m.vertical_poles.len().to_string()),
-                "{allowed}"
-            );
-        }
-        other => panic!("not refused: {other:?}"),
-    }
+    refused(
+        groups.check(),
+        "vertical column groups",
+        m.vertical.len() - 1,
+        m.vertical_poles.len(),
+    );
     // a column's series one coefficient short
     let mut series = m.clone();
     series.vertical[0][0].coefficients.pop();
-    match series.check() {
-        Err(wheelrail_time::Error::InvalidParameter {
-            name,
-            value,
-            allowed,
-        }) => {
-            assert!(name.contains("coefficients"), "{name}");
-            assert_eq!(value as usize, want - 1);
-            assert!(allowed.starts_with(&want.to_string()), "{allowed}");
-        }
-        other => panic!("not refused: {other:?}"),
-    }
+    refused(series.check(), "coefficients", want - 1, want);
 
     // the pass refuses the broken fit before it realises it
     let mut fit = good.clone();
@@ -639,4 +619,21 @@ fn a_malformed_moving_fit_is_refused_by_check_and_by_the_pass() {
         ),
         "malformed moving fit accepted by Pass::new"
     );
+}
+
+/// `r` is the `InvalidParameter` of [`MovingFit::check`] naming `what`, with the count `value`
+/// and the allowed count `allowed` first in its text.
+fn refused(r: wheelrail_time::Result<()>, what: &str, value: usize, allowed: usize) {
+    match r {
+        Err(wheelrail_time::Error::InvalidParameter {
+            name,
+            value: v,
+            allowed: a,
+        }) => {
+            assert!(name.contains(what), "{name}");
+            assert_eq!(v as usize, value, "{name}");
+            assert!(a.starts_with(&allowed.to_string()), "{a}");
+        }
+        other => panic!("{what}: not refused: {other:?}"),
+    }
 }
