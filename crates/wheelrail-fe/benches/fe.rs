@@ -1,5 +1,9 @@
 //! Criterion benchmarks of issue 14 §4: one WFE frequency (~1100 DOF section, reduced basis),
 //! a 1000-frequency dispersion on 2 cores, the rail build, the wheel modes n = 0…10.
+//!
+//! The `unwrap`/`expect` calls here cannot be reached by user input: every input is a fixed
+//! constant of this file or the embedded reference deck, valid by construction, and a failure
+//! would be a failed benchmark run, which is what a panic reports.
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use wheelrail_fe::rail::{Foundation, Material, RailProfile, RailWfe, RailWfeOptions};

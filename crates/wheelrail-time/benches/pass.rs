@@ -1,5 +1,9 @@
 //! Criterion benchmarks of issue 13 §5: one pass of 1 s at 27.8 m/s with a 10 µs step
 //! (resolves 5 kHz), continuous track, full slip and FASTSIM 50 × 50; one wear update.
+//!
+//! The `unwrap`/`expect` calls here cannot be reached by user input: every input is a fixed
+//! constant of this file or the embedded reference deck, valid by construction, and a failure
+//! would be a failed benchmark run, which is what a panic reports.
 use std::ops::ControlFlow;
 
 use criterion::{criterion_group, criterion_main, Criterion};

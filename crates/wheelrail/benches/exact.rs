@@ -3,6 +3,10 @@
 //! Jacobian with its load column on 40 × 40 cells across the patch), its linearised law at
 //! one frequency with the brush factors, and Kalker's harmonic factors at one κ from a
 //! built table.
+//!
+//! The `unwrap`/`expect` calls here cannot be reached by user input: every input is a fixed
+//! constant of this file or the embedded reference deck, valid by construction, and a failure
+//! would be a failed benchmark run, which is what a panic reports.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;

@@ -2,6 +2,10 @@
 //! `docs/model/reconstruction/contact.md` §4.3 (K = 51, κ_H = 1, P0 = 50 kN, μ = 0.4, ξ0 = (+1.45e-3,
 //! −1.45e-3), ξs = sin(0.071)/0.46): steady forces + exact tangent + linearisation, and the
 //! pole-inside case ξy0 = −0.29e-3. Target: well under 50 µs per steady state.
+//!
+//! The `unwrap`/`expect` calls here cannot be reached by user input: every input is a fixed
+//! constant of this file or the embedded reference deck, valid by construction, and a failure
+//! would be a failed benchmark run, which is what a panic reports.
 
 use std::hint::black_box;
 

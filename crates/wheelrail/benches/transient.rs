@@ -2,6 +2,10 @@
 //! each of the three evaluation ranges: Chebyshev (κ = 0.65, the reference state at 1 kHz),
 //! quadrature (κ = 12), large-κ expansions (κ = 40, and κ = 2.2e7, i.e. V = 1e-6 m/s at
 //! 1 kHz, which took ≈ 20 s by quadrature), and the quadrature itself at κ = 40 for scale.
+//!
+//! The `unwrap`/`expect` calls here cannot be reached by user input: every input is a fixed
+//! constant of this file or the embedded reference deck, valid by construction, and a failure
+//! would be a failed benchmark run, which is what a panic reports.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
